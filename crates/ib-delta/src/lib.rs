@@ -1,0 +1,1 @@
+//! Regularized delta kernels, spreading and interpolation between Lagrangian points and the staggered grid.

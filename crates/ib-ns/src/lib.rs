@@ -1,0 +1,1 @@
+//! Incompressible Navier-Stokes solvers on the staggered grid.

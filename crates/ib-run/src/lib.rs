@@ -1,0 +1,1 @@
+//! Time stepping, scene plan, case files, output and diagnostics.

@@ -1,0 +1,1 @@
+//! Lagrangian structures: points, topology, elastic energies and forces.

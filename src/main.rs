@@ -1,0 +1,2 @@
+//! The `ib` command-line program.
+fn main() {}

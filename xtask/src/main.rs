@@ -1,0 +1,2 @@
+//! xtask: validations and benchmarks.
+fn main() {}
