@@ -1,0 +1,52 @@
+//! Builders of common shapes: points in a reference configuration plus their [`Topology`].
+//!
+//! | builder | D | topology | points |
+//! |---|---|---|---|
+//! | [`ellipse`], [`circle`] | 2 | closed curve | `n`, uniform in the parameter angle, counterclockwise |
+//! | [`segment`] | any | open curve | `n`, uniform, both ends included |
+//! | [`sphere`], [`ellipsoid`] | 3 | closed surface | icosphere: `10 4^m + 2` points, `20 4^m` outward triangles |
+//! | [`tube`] | 3 | open surface | `n_around x n_along` rings, outward triangles |
+//! | [`sheet`] | any | open surface | `n1 x n2` grid of a parallelogram |
+//! | [`lattice`] | any | volume | `dims[0] x ... x dims[D-1]` points |
+//!
+//! Point counts are chosen by the caller; for example IBAMR's ellipse-to-circle test uses a
+//! closed curve of `N_b ~ 3 x 2 pi R / h` points so that the spacing is about `h/3`.
+//! Every builder validates its parameters and returns a [`StructureError`] that names the
+//! offending one.
+
+mod curves;
+mod icosphere;
+mod lattice;
+mod surfaces;
+
+pub use curves::{circle, ellipse, segment};
+pub use icosphere::{ellipsoid, sphere};
+pub use lattice::lattice;
+pub use surfaces::{sheet, tube};
+
+use crate::{StructureError, Topology};
+
+/// A built shape: reference positions and their topology, ready for
+/// [`Structure::from_shape`](crate::Structure::from_shape).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape<const D: usize> {
+    /// Reference positions.
+    pub points: Vec<[f64; D]>,
+    /// How the points are connected.
+    pub topology: Topology,
+}
+
+impl<const D: usize> Shape<D> {
+    /// The topology's undirected links ([`Topology::edges`]).
+    pub fn edges(&self) -> Vec<[usize; 2]> {
+        self.topology.edges(self.points.len())
+    }
+}
+
+/// Checks that every coordinate of a point parameter is finite.
+fn finite_point<const D: usize>(field: &str, p: &[f64; D]) -> Result<(), StructureError> {
+    for d in 0..D {
+        crate::error::finite(|| format!("{field}[{d}]"), p[d])?;
+    }
+    Ok(())
+}
