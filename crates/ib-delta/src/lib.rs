@@ -1,1 +1,118 @@
-//! Regularized delta kernels, spreading and interpolation between Lagrangian points and the staggered grid.
+//! # ib-delta: regularized delta kernels, spreading and interpolation
+//!
+//! The only layer of the immersed boundary method that touches both descriptions: Lagrangian
+//! points `X_k` (plain `[f64; D]` arrays) and the staggered grid of [`ib_grid`].
+//!
+//! - [`Kernel`]: a one-dimensional kernel `phi(r)` of width `W` as a zero-sized type
+//!   ([`Peskin4`], [`Roma3`], [`Bao6`], [`Cosine4`], [`BSpline3`] to [`BSpline6`]), each
+//!   documenting the moment conditions it meets; [`KernelKind`] picks one at run time and has
+//!   the property table.
+//! - Spreading `S` ([`spread_vector`], [`spread_cell`], [`spread_face`]) and interpolation `J`
+//!   ([`interpolate_vector`], [`interpolate_cell`], [`interpolate_face`]), dispatching on
+//!   [`KernelKind`] to loops monomorphized per kernel (also callable directly as
+//!   [`spread_vector_with`] and friends).
+//! - [`check_support`]: refuses grids narrower than the kernel.
+//!
+//! ## Conventions
+//!
+//! **Kernel.** `phi` takes `r` in grid units and vanishes for `|r| >= W/2`; the
+//! D-dimensional kernel is the tensor product
+//!
+//! ```text
+//! delta_h(y) = prod_e phi(y_e / h) / h          so that   sum_x delta_h(x - X) h^D = 1.
+//! ```
+//!
+//! **Where things live.** Component `d` of a vector uses its own faces (normal to `d`); a
+//! scalar uses the one location of its field. A point `X` has the grid coordinate
+//! `(X - origin)/h - stagger` of that location (as `Grid::grid_coordinate`), and
+//! [`Kernel::weights`] turns it into the first index `i0` and `W` weights per axis:
+//!
+//! ```text
+//!   faces normal to x:   |      |      |   X  |      |      |
+//!   index along x:      i0    i0+1   i0+2   i0+3            (IB4: W = 4 points)
+//!   weight:          phi(c-i0)  ...                 phi(c-i0-3),  c = grid coordinate of X
+//! ```
+//!
+//! **Spreading adds a density.** `S` turns point forces `F_k` (force, not force density)
+//! into a force density on the grid, *adding* to the output:
+//! `f(x) += sum_k F_k delta_h(x - X_k)`. Spreading masses `M_k` the same way gives a mass
+//! density. The caller zeroes the field when it wants `S F` alone.
+//!
+//! **Interpolation weighs by the cell volume.** `J` *overwrites* its output with
+//! `U_k = sum_x u(x) delta_h(x - X_k) h^D`: a weighted average (the weights sum to 1).
+//!
+//! **Adjointness.** With `<f, u>_h = sum_x f(x) u(x) h^D` ([`ib_grid::FaceVector::dot`] with
+//! [`ib_grid::Grid::cell_volume`]) and `<F, U> = sum_k F_k . U_k`,
+//! `<S F, u>_h = <F, J u>` holds exactly (to round-off) for every kernel, field and point
+//! set. Hence the power `<F, J u>` the structure puts into the fluid is the power the spread
+//! force does, and total force `sum_x (S F) h^D = sum_k F_k` is conserved. Kernels with a
+//! vanishing first moment (all but [`Cosine4`]) also conserve the first moment
+//! `sum_x x (S F) h^D = sum_k X_k F_k`, hence torque.
+//!
+//! **Periodic wrap.** Along a periodic axis of `n` cells the support indices are taken modulo
+//! `n`; points may lie anywhere, also outside `[origin, origin + n h)`, and a point and its
+//! periodic images spread identically. Other boundary kinds are refused (panics in the
+//! spread/interpolate calls, [`DeltaError::UnsupportedBoundary`] from [`check_support`]).
+//! Non-finite positions give NaN values, not a panic.
+//!
+//! **Cost.** No allocation; per point and axis, one evaluation of [`Kernel::weights`] (one
+//! square root for IB3, IB4 and IB6), and for a face vector only two weight sets per axis
+//! (normal and tangential stagger) shared by the `D` components. The inner loop runs over
+//! contiguous rows of the last axis. Point order matters for speed: points stored in spatial
+//! order (neighbours next to each other) keep the stencil rows in cache; in 3D a scattered
+//! order such as a Fibonacci sphere's runs about half as fast as the same points sorted by
+//! cell. The grid coordinate is computed as `(X - origin) * (1/h) - stagger`, equal to
+//! `Grid::grid_coordinate` up to rounding.
+//!
+//! ## Example
+//!
+//! ```
+//! use ib_delta::{KernelKind, check_support, interpolate_vector, spread_vector};
+//! use ib_grid::{FaceVector, Grid};
+//!
+//! let grid = Grid::<2>::periodic([16, 16], 1.0 / 16.0, [0.0, 0.0]).unwrap();
+//! let kernel = KernelKind::Ib4;
+//! check_support(kernel, &grid).unwrap();
+//!
+//! // Two point forces, one of them across the periodic boundary.
+//! let x = [[0.30, 0.55], [0.99, -0.02]];
+//! let forces = [[1.0, -2.0], [0.5, 0.25]];
+//! let mut f = FaceVector::zeros(&grid);
+//! spread_vector(kernel, &grid, &x, &forces, &mut f);
+//!
+//! // Total force is conserved: sum over faces of f h^2 = sum of the point forces.
+//! let dv = grid.cell_volume();
+//! let fx = f.component(0).sum() * dv;
+//! assert!((fx - 1.5).abs() < 1e-14);
+//!
+//! // Interpolation is the adjoint: <S F, u>_h = <F, J u>.
+//! let u = FaceVector::from_fn(&grid, |p| [p[1].sin(), (2.0 * p[0]).cos()]);
+//! let mut ux = [[0.0; 2]; 2];
+//! interpolate_vector(kernel, &grid, &u, &x, &mut ux);
+//! let power: f64 = (0..2).map(|k| forces[k][0] * ux[k][0] + forces[k][1] * ux[k][1]).sum();
+//! assert!((f.dot(&u, dv) - power).abs() < 1e-13);
+//! ```
+#![forbid(unsafe_code)]
+
+mod frame;
+mod interpolate;
+mod kernel;
+mod kernels;
+mod kind;
+mod spread;
+mod stencil;
+mod support;
+
+pub use interpolate::{
+    interpolate_cell, interpolate_cell_with, interpolate_face, interpolate_face_with,
+    interpolate_vector, interpolate_vector_with,
+};
+pub use kernel::Kernel;
+pub use kernels::{
+    BAO6_K, BSpline, BSpline3, BSpline4, BSpline5, BSpline6, Bao6, Cosine4, Peskin4, Roma3,
+};
+pub use kind::KernelKind;
+pub use spread::{
+    spread_cell, spread_cell_with, spread_face, spread_face_with, spread_vector, spread_vector_with,
+};
+pub use support::{DeltaError, check_support};

@@ -1,0 +1,184 @@
+//! Interpolation `J`: grid values at Lagrangian points, `U_k = sum_x u(x) delta_h(x - X_k) h^D`.
+
+use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
+use crate::kernel::Kernel;
+use crate::kind::{KernelKind, dispatch};
+use crate::stencil::gather;
+use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
+
+/// Interpolates a face vector (velocity) at the points, **overwriting** `out`:
+/// `out[k][d] = sum_faces u_d(x_face) delta_h(x_face - x[k]) h^D`, each component from its own
+/// faces.
+///
+/// The adjoint of [`crate::spread_vector`]; constants are reproduced exactly by every kernel,
+/// linear fields by the kernels whose first moment vanishes (all but the cosine kernel).
+///
+/// # Panics
+/// If `x` and `out` differ in length, if `u` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet (see [`crate::check_support`]).
+#[track_caller]
+pub fn interpolate_vector<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    u: &FaceVector<D>,
+    x: &[[f64; D]],
+    out: &mut [[f64; D]],
+) {
+    dispatch!(kernel, interpolate_vector_with, D, (grid, u, x, out))
+}
+
+/// [`interpolate_vector`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`interpolate_vector`].
+#[track_caller]
+pub fn interpolate_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    u: &FaceVector<D>,
+    x: &[[f64; D]],
+    out: &mut [[f64; D]],
+) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "interpolate_vector: {} points but {} outputs",
+        x.len(),
+        out.len()
+    );
+    let frame = VectorFrame::new(grid);
+    for d in 0..D {
+        assert_eq!(
+            u.component(d).shape(),
+            frame.shapes[d],
+            "interpolate_vector: component {d} of the field is not shaped for this grid"
+        );
+    }
+    let comps = u.components().each_ref().map(|c| c.as_slice());
+    interpolate_vector_points::<K, W, D>(&frame, &comps, x, out);
+}
+
+/// The point loop of [`interpolate_vector_with`] over any range of points.
+fn interpolate_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
+    frame: &VectorFrame<D>,
+    comps: &[&[f64]; D],
+    x: &[[f64; D]],
+    out: &mut [[f64; D]],
+) {
+    for (xk, ok) in x.iter().zip(out.iter_mut()) {
+        let st = frame.stencil::<K, W>(xk);
+        // One call per component with a constant `d` (see `VectorStencil::component`).
+        match D {
+            2 => {
+                ok[0] = gather_component(frame, &st, comps, 0);
+                ok[1] = gather_component(frame, &st, comps, 1);
+            }
+            3 => {
+                ok[0] = gather_component(frame, &st, comps, 0);
+                ok[1] = gather_component(frame, &st, comps, 1);
+                ok[2] = gather_component(frame, &st, comps, 2);
+            }
+            _ => (0..D).for_each(|d| ok[d] = gather_component(frame, &st, comps, d)),
+        }
+    }
+}
+
+#[inline(always)]
+fn gather_component<const W: usize, const D: usize>(
+    frame: &VectorFrame<D>,
+    st: &VectorStencil<W, D>,
+    comps: &[&[f64]; D],
+    d: usize,
+) -> f64 {
+    gather(comps[d], &frame.shapes[d], st.component(d))
+}
+
+/// Interpolates a cell-centred scalar at the points, **overwriting** `out`:
+/// `out[k] = sum_cells c(x_cell) delta_h(x_cell - x[k]) h^D`. The adjoint of
+/// [`crate::spread_cell`].
+///
+/// # Panics
+/// If `x` and `out` differ in length, if `c` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet.
+#[track_caller]
+pub fn interpolate_cell<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    c: &CellField<D>,
+    x: &[[f64; D]],
+    out: &mut [f64],
+) {
+    dispatch!(kernel, interpolate_cell_with, D, (grid, c, x, out))
+}
+
+/// [`interpolate_cell`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`interpolate_cell`].
+#[track_caller]
+pub fn interpolate_cell_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    c: &CellField<D>,
+    x: &[[f64; D]],
+    out: &mut [f64],
+) {
+    interpolate_scalar::<K, W, D>(grid, Location::Cell, c.shape(), c.as_slice(), x, out);
+}
+
+/// Interpolates a scalar on the faces normal to `u.axis()` at the points, **overwriting**
+/// `out`: `out[k] = sum_faces u(x_face) delta_h(x_face - x[k]) h^D`. The adjoint of
+/// [`crate::spread_face`].
+///
+/// # Panics
+/// If `x` and `out` differ in length, if `u` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet.
+#[track_caller]
+pub fn interpolate_face<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    u: &FaceField<D>,
+    x: &[[f64; D]],
+    out: &mut [f64],
+) {
+    dispatch!(kernel, interpolate_face_with, D, (grid, u, x, out))
+}
+
+/// [`interpolate_face`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`interpolate_face`].
+#[track_caller]
+pub fn interpolate_face_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    u: &FaceField<D>,
+    x: &[[f64; D]],
+    out: &mut [f64],
+) {
+    interpolate_scalar::<K, W, D>(grid, u.location(), u.shape(), u.as_slice(), x, out);
+}
+
+#[track_caller]
+fn interpolate_scalar<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    loc: Location,
+    shape: [usize; D],
+    data: &[f64],
+    x: &[[f64; D]],
+    out: &mut [f64],
+) {
+    assert_eq!(
+        x.len(),
+        out.len(),
+        "interpolate: {} points but {} outputs",
+        x.len(),
+        out.len()
+    );
+    let frame = ScalarFrame::new(grid, loc);
+    assert_eq!(
+        shape, frame.shape,
+        "interpolate: the {loc:?} field is not shaped for this grid"
+    );
+    for (xk, ok) in x.iter().zip(out.iter_mut()) {
+        let st = frame.stencil::<K, W>(xk);
+        *ok = gather(data, &frame.shape, st.each_ref());
+    }
+}

@@ -1,0 +1,205 @@
+//! Spreading `S`: Lagrangian point values to a grid density, `f(x) += sum_k F_k delta_h(x - X_k)`.
+
+use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
+use crate::kernel::Kernel;
+use crate::kind::{KernelKind, dispatch};
+use crate::stencil::scatter;
+use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
+
+/// Spreads point vectors (forces) onto the faces as a density (force per volume), **adding**
+/// to `f`: for each component `d`, on the faces normal to `d`,
+/// `f_d(x_face) += sum_k values[k][d] delta_h(x_face - x[k])`, with
+/// `delta_h(y) = prod_e phi(y_e / h) / h`.
+///
+/// The adjoint of [`crate::interpolate_vector`]: `<S F, u>_h = sum_k F_k . (J u)_k` where
+/// `<a, b>_h = sum_faces a . b h^D` is [`FaceVector::dot`] with the cell volume.
+///
+/// # Panics
+/// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet (see [`crate::check_support`]).
+#[track_caller]
+pub fn spread_vector<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[[f64; D]],
+    f: &mut FaceVector<D>,
+) {
+    dispatch!(kernel, spread_vector_with, D, (grid, x, values, f))
+}
+
+/// [`spread_vector`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`spread_vector`].
+#[track_caller]
+pub fn spread_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[[f64; D]],
+    f: &mut FaceVector<D>,
+) {
+    assert_eq!(
+        x.len(),
+        values.len(),
+        "spread_vector: {} points but {} values",
+        x.len(),
+        values.len()
+    );
+    let frame = VectorFrame::new(grid);
+    for d in 0..D {
+        assert_eq!(
+            f.component(d).shape(),
+            frame.shapes[d],
+            "spread_vector: component {d} of the field is not shaped for this grid"
+        );
+    }
+    let scale = 1.0 / grid.cell_volume();
+    let mut comps = f.components_mut().each_mut().map(|c| c.as_mut_slice());
+    spread_vector_points::<K, W, D>(&frame, x, values, scale, &mut comps);
+}
+
+/// The point loop of [`spread_vector_with`] over any range of points and output buffers.
+fn spread_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
+    frame: &VectorFrame<D>,
+    x: &[[f64; D]],
+    values: &[[f64; D]],
+    scale: f64,
+    comps: &mut [&mut [f64]; D],
+) {
+    for (xk, vk) in x.iter().zip(values) {
+        let st = frame.stencil::<K, W>(xk);
+        // One call per component with a constant `d` (see `VectorStencil::component`).
+        match D {
+            2 => {
+                spread_component(frame, &st, comps, vk, scale, 0);
+                spread_component(frame, &st, comps, vk, scale, 1);
+            }
+            3 => {
+                spread_component(frame, &st, comps, vk, scale, 0);
+                spread_component(frame, &st, comps, vk, scale, 1);
+                spread_component(frame, &st, comps, vk, scale, 2);
+            }
+            _ => (0..D).for_each(|d| spread_component(frame, &st, comps, vk, scale, d)),
+        }
+    }
+}
+
+#[inline(always)]
+fn spread_component<const W: usize, const D: usize>(
+    frame: &VectorFrame<D>,
+    st: &VectorStencil<W, D>,
+    comps: &mut [&mut [f64]; D],
+    vk: &[f64; D],
+    scale: f64,
+    d: usize,
+) {
+    scatter(comps[d], &frame.shapes[d], st.component(d), vk[d] * scale);
+}
+
+/// Spreads point scalars (masses, sources) onto the cell centres as a density, **adding** to
+/// `f`: `f(x_cell) += sum_k values[k] delta_h(x_cell - x[k])`.
+///
+/// The adjoint of [`crate::interpolate_cell`] with the inner product `sum_cells a b h^D`.
+///
+/// # Panics
+/// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet.
+#[track_caller]
+pub fn spread_cell<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[f64],
+    f: &mut CellField<D>,
+) {
+    dispatch!(kernel, spread_cell_with, D, (grid, x, values, f))
+}
+
+/// [`spread_cell`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`spread_cell`].
+#[track_caller]
+pub fn spread_cell_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[f64],
+    f: &mut CellField<D>,
+) {
+    let shape = f.shape();
+    spread_scalar::<K, W, D>(grid, Location::Cell, shape, x, values, f.as_mut_slice());
+}
+
+/// Spreads point scalars onto the faces normal to `f.axis()` as a density, **adding** to
+/// `f`: `f(x_face) += sum_k values[k] delta_h(x_face - x[k])`.
+///
+/// The adjoint of [`crate::interpolate_face`] with the inner product `sum_faces a b h^D`.
+///
+/// # Panics
+/// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
+/// `grid` has a boundary that is not supported yet.
+#[track_caller]
+pub fn spread_face<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[f64],
+    f: &mut FaceField<D>,
+) {
+    dispatch!(kernel, spread_face_with, D, (grid, x, values, f))
+}
+
+/// [`spread_face`] with the kernel chosen at compile time.
+///
+/// # Panics
+/// As [`spread_face`].
+#[track_caller]
+pub fn spread_face_with<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    values: &[f64],
+    f: &mut FaceField<D>,
+) {
+    let (loc, shape) = (f.location(), f.shape());
+    spread_scalar::<K, W, D>(grid, loc, shape, x, values, f.as_mut_slice());
+}
+
+#[track_caller]
+fn spread_scalar<K: Kernel<W>, const W: usize, const D: usize>(
+    grid: &Grid<D>,
+    loc: Location,
+    shape: [usize; D],
+    x: &[[f64; D]],
+    values: &[f64],
+    data: &mut [f64],
+) {
+    assert_eq!(
+        x.len(),
+        values.len(),
+        "spread: {} points but {} values",
+        x.len(),
+        values.len()
+    );
+    let frame = ScalarFrame::new(grid, loc);
+    assert_eq!(
+        shape, frame.shape,
+        "spread: the {loc:?} field is not shaped for this grid"
+    );
+    let scale = 1.0 / grid.cell_volume();
+    spread_scalar_points::<K, W, D>(&frame, x, values, scale, data);
+}
+
+/// The point loop of the scalar spreads over any range of points and output buffer.
+fn spread_scalar_points<K: Kernel<W>, const W: usize, const D: usize>(
+    frame: &ScalarFrame<D>,
+    x: &[[f64; D]],
+    values: &[f64],
+    scale: f64,
+    data: &mut [f64],
+) {
+    for (xk, &vk) in x.iter().zip(values) {
+        let st = frame.stencil::<K, W>(xk);
+        scatter(data, &frame.shape, st.each_ref(), vk * scale);
+    }
+}

@@ -1,0 +1,159 @@
+//! Shared helpers of the spreading and interpolation tests: grids, point strategies, random
+//! fields and a brute-force control implementation of delta_h.
+#![allow(dead_code)]
+
+use ib_delta::KernelKind;
+use ib_grid::{CellField, FaceField, FaceVector, Grid, Location, multi_index};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+
+/// The test grids: uneven cell counts, an offset origin, every kernel fits.
+pub fn grid<const D: usize>() -> Grid<D> {
+    match D {
+        2 => Grid::periodic(
+            std::array::from_fn(|d| [10, 12][d]),
+            0.1,
+            std::array::from_fn(|d| [-0.3, 0.2][d]),
+        )
+        .unwrap(),
+        _ => Grid::periodic(
+            std::array::from_fn(|d| [7, 8, 9][d]),
+            0.125,
+            std::array::from_fn(|d| [0.1, -0.2, 0.05][d]),
+        )
+        .unwrap(),
+    }
+}
+
+/// A position along one axis as a fraction of the domain length: mostly uniform over
+/// `[-1/2, 3/2]` (so through the periodic boundary), often exactly on or next to it.
+pub fn fraction() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => -0.5..1.5f64,
+        1 => prop::sample::select(vec![0.0, 1.0, 1.0 - 1e-15, -1e-15, 1e-15, 0.5, 1.0 + 1e-15]),
+    ]
+}
+
+/// Up to `max` points (as domain fractions) with values in [-1, 1] per component.
+pub fn points_and_values<const D: usize>(
+    max: usize,
+) -> impl Strategy<Value = Vec<([f64; D], [f64; D])>> {
+    prop::collection::vec(
+        (
+            prop::array::uniform::<_, D>(fraction()),
+            prop::array::uniform::<_, D>(-1.0..1.0f64),
+        ),
+        1..=max,
+    )
+}
+
+/// Maps domain fractions to positions on `grid`.
+pub fn positions<const D: usize>(grid: &Grid<D>, t: &[([f64; D], [f64; D])]) -> Vec<[f64; D]> {
+    let (o, l) = (grid.origin(), grid.lengths());
+    t.iter()
+        .map(|(f, _)| std::array::from_fn(|e| o[e] + l[e] * f[e]))
+        .collect()
+}
+
+/// The values of a strategy's points.
+pub fn values<const D: usize>(t: &[([f64; D], [f64; D])]) -> Vec<[f64; D]> {
+    t.iter().map(|(_, v)| *v).collect()
+}
+
+/// Proptest configuration with the committed regression file of the spreading tests.
+pub fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "proptest-regressions/spread.txt",
+        ))),
+        ..ProptestConfig::default()
+    }
+}
+
+/// SplitMix64: a tiny deterministic generator for field values.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [-1, 1).
+    pub fn symmetric(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
+    }
+
+    pub fn fill(&mut self, data: &mut [f64]) {
+        for v in data {
+            *v = self.symmetric();
+        }
+    }
+}
+
+pub fn random_face_vector<const D: usize>(grid: &Grid<D>, seed: u64) -> FaceVector<D> {
+    let mut rng = Rng::new(seed);
+    let mut u = FaceVector::zeros(grid);
+    for c in u.components_mut() {
+        rng.fill(c.as_mut_slice());
+    }
+    u
+}
+
+pub fn random_cell<const D: usize>(grid: &Grid<D>, seed: u64) -> CellField<D> {
+    let mut c = CellField::zeros(grid);
+    Rng::new(seed).fill(c.as_mut_slice());
+    c
+}
+
+pub fn random_face<const D: usize>(grid: &Grid<D>, axis: usize, seed: u64) -> FaceField<D> {
+    let mut c = FaceField::zeros(grid, axis);
+    Rng::new(seed).fill(c.as_mut_slice());
+    c
+}
+
+/// `y` moved by whole periods to the image nearest `x` along axis `e`.
+pub fn nearest_image<const D: usize>(grid: &Grid<D>, e: usize, y: f64, x: f64) -> f64 {
+    let l = grid.lengths()[e];
+    y + l * ((x - y) / l).round()
+}
+
+/// Brute-force control: `delta_h(y - X) h^D` at the point `y` of `loc`, from the definition,
+/// summed over the periodic images of `X` (enough of them for any kernel on the test grids).
+pub fn delta_weight<const D: usize>(
+    kind: KernelKind,
+    grid: &Grid<D>,
+    y: [f64; D],
+    x: [f64; D],
+) -> f64 {
+    let (h, l) = (grid.h(), grid.lengths());
+    (0..D)
+        .map(|e| {
+            (-3i32..=3)
+                .map(|m| kind.phi((y[e] - x[e] - m as f64 * l[e]) / h))
+                .sum::<f64>()
+        })
+        .product()
+}
+
+/// Every index of the array at `loc` with its position.
+pub fn points_of<const D: usize>(grid: &Grid<D>, loc: Location) -> Vec<(usize, [f64; D])> {
+    let shape = grid.shape(loc);
+    let count: usize = shape.iter().product();
+    (0..count)
+        .map(|k| (k, grid.position(loc, multi_index(shape, k))))
+        .collect()
+}
+
+/// `sum_k |values_k|_1`, the scale of round-off in sums of spread values.
+pub fn l1<const D: usize>(v: &[[f64; D]]) -> f64 {
+    v.iter().flatten().map(|a| a.abs()).sum()
+}
