@@ -1,2 +1,49 @@
-//! xtask: validations and benchmarks.
-fn main() {}
+//! `cargo xtask`: the validations of the ib workspace.
+//!
+//! ```text
+//! cargo xtask validate NAME [NAME...] [--quick]
+//! cargo xtask validate --all [--quick]
+//! cargo xtask validate --list
+//! ```
+#![forbid(unsafe_code)]
+
+mod validate;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(about = "Validations of the ib workspace")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run validations, compare with references, write target/validation/NAME/summary.json.
+    Validate {
+        /// Validations to run.
+        names: Vec<String>,
+        /// Run every validation.
+        #[arg(long)]
+        all: bool,
+        /// Coarse, short versions (what CI runs).
+        #[arg(long)]
+        quick: bool,
+        /// List the validations and exit.
+        #[arg(long)]
+        list: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    match Cli::parse().command {
+        Command::Validate {
+            names,
+            all,
+            quick,
+            list,
+        } => validate::main(&names, all, quick, list),
+    }
+}

@@ -38,7 +38,9 @@ macro_rules! scalar_field_common {
 
             /// Contiguous data in C order.
             pub fn as_slice(&self) -> &[f64] {
-                self.data.as_slice().expect("fields are kept in standard layout")
+                self.data
+                    .as_slice()
+                    .expect("fields are kept in standard layout")
             }
 
             /// Mutable contiguous data in C order.
@@ -92,7 +94,10 @@ macro_rules! scalar_field_common {
             /// If the shapes differ.
             #[track_caller]
             pub fn axpy(&mut self, a: f64, other: &Self) {
-                assert_eq!(self.shape, other.shape, "axpy on fields of different shapes");
+                assert_eq!(
+                    self.shape, other.shape,
+                    "axpy on fields of different shapes"
+                );
                 for (x, y) in self.as_mut_slice().iter_mut().zip(other.as_slice()) {
                     *x += a * y;
                 }

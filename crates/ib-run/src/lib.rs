@@ -1,1 +1,32 @@
-//! Time stepping, scene plan, case files, output and diagnostics.
+//! # ib-run: time stepping, scene plan, case files, output and diagnostics
+//!
+//! The top layer of the immersed boundary workspace. It reads a RON [`case`] file, decides
+//! the [`plan`] of stages the case needs, builds a [`Simulation`] from the lower layers
+//! (`ib-grid`, `ib-delta`, `ib-structure`, `ib-ns`), advances it with the formally
+//! second-order IB time step, and writes diagnostics and ParaView files through [`output`].
+//!
+//! Only this crate (and the binaries) know about RON, files, clocks and progress reporting.
+//!
+//! ```no_run
+//! use ib_run::{RunOptions, Silent, case, run_case};
+//! let case = case::load("cases/membrane_2d.ron".as_ref()).unwrap();
+//! let summary = run_case(&case, &RunOptions { out_dir: "out/membrane_2d".into() }, &mut Silent)
+//!     .unwrap();
+//! println!("{} steps in {:.1} s", summary.steps, summary.wall_s);
+//! ```
+#![forbid(unsafe_code)]
+
+mod build;
+pub mod case;
+pub mod diagnostics;
+mod driver;
+mod initial;
+pub mod output;
+pub mod plan;
+mod simulation;
+
+pub use build::{BuildError, build};
+pub use driver::{Observer, RunError, RunOptions, RunSummary, Silent, run_built, run_case};
+pub use initial::exact_velocity;
+pub use plan::Plan;
+pub use simulation::{Body, PointSource, Setup, Simulation, StageCounts, StepError};

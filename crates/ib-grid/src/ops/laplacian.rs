@@ -1,0 +1,133 @@
+//! The standard (2D + 1)-point Laplacian on cells, faces and face vectors.
+//!
+//! ```text
+//!   (L x)[i] = sum_d (x[i + e_d] - 2 x[i] + x[i - e_d]) / h^2
+//! ```
+//!
+//! On a periodic grid cells and faces have the same index space, so the stencil (and its
+//! Fourier symbol `-sum_d 4 sin^2(pi k_d / n_d) / h^2`) is the same at every location. On the
+//! cells `L = D G` exactly.
+
+use super::rows::{Rows, row_apply, unit};
+use super::{check_cell, check_face};
+use crate::field::{CellField, FaceField, FaceVector};
+use crate::grid::Grid;
+
+/// The Laplacian of `x` along the row through `outer`, written into `orow`.
+#[inline(always)]
+fn laplacian_row<const D: usize>(
+    rows: &Rows<D>,
+    x: &[f64],
+    outer: [usize; D],
+    start: usize,
+    ih2: f64,
+    orow: &mut [f64],
+) {
+    let n = rows.len();
+    let b = rows.last_boundary();
+    let here = (&x[start..start + n], 0);
+    let (l, r) = ((here.0, -1), (here.0, 1));
+    let row = |s| rows.row(x, outer, s);
+    // One fused pass per row (a benchmark showed one pass per axis to be twice as slow).
+    if D == 2 {
+        let ins = [l, r, row(unit(0, -1)), row(unit(0, 1)), here];
+        row_apply(b, orow, ins, |o, [a, b, c, d, e]| {
+            *o = (a + b + c + d - 4.0 * e) * ih2
+        });
+    } else {
+        let ins = [
+            l,
+            r,
+            row(unit(0, -1)),
+            row(unit(0, 1)),
+            row(unit(1, -1)),
+            row(unit(1, 1)),
+            here,
+        ];
+        row_apply(b, orow, ins, |o, [a, b, c, d, e, f, g]| {
+            *o = (a + b + c + d + e + f - 6.0 * g) * ih2
+        });
+    }
+}
+
+fn laplacian_slice<const D: usize>(grid: &Grid<D>, shape: [usize; D], x: &[f64], o: &mut [f64]) {
+    let rows = Rows::new(grid, shape);
+    let n = rows.len();
+    let ih2 = 1.0 / (grid.h() * grid.h());
+    rows.for_each(|outer, start| {
+        laplacian_row(&rows, x, outer, start, ih2, &mut o[start..start + n]);
+    });
+}
+
+/// Writes the Laplacian of the cell field `x` into `out`.
+///
+/// # Panics
+/// If a field does not have the cell shape of `grid`.
+#[track_caller]
+pub fn laplacian_cell<const D: usize>(grid: &Grid<D>, x: &CellField<D>, out: &mut CellField<D>) {
+    check_cell(grid, x);
+    check_cell(grid, out);
+    laplacian_slice(grid, x.shape(), x.as_slice(), out.as_mut_slice());
+}
+
+/// Writes the Laplacian of the face field `x` into `out` (same normal axis).
+///
+/// # Panics
+/// If the fields have different axes or do not have the face shape of `grid`.
+#[track_caller]
+pub fn laplacian_face<const D: usize>(grid: &Grid<D>, x: &FaceField<D>, out: &mut FaceField<D>) {
+    assert_eq!(
+        x.axis(),
+        out.axis(),
+        "laplacian_face: input and output axes differ"
+    );
+    check_face(grid, x);
+    check_face(grid, out);
+    laplacian_slice(grid, x.shape(), x.as_slice(), out.as_mut_slice());
+}
+
+/// Writes the Laplacian of every component of `u` into `out`.
+///
+/// # Panics
+/// If a component does not have the face shape of `grid`.
+#[track_caller]
+pub fn laplacian_vector<const D: usize>(
+    grid: &Grid<D>,
+    u: &FaceVector<D>,
+    out: &mut FaceVector<D>,
+) {
+    for d in 0..D {
+        laplacian_face(grid, u.component(d), out.component_mut(d));
+    }
+}
+
+/// Computes the Laplacian of the face field `x` one row (a run along the last, contiguous
+/// axis) at a time into `row`, and calls `visit(start, row)` after each, `start` being the
+/// linear offset of the row in the field. Rows come in memory order.
+///
+/// This lets a caller consume the Laplacian while it is still in cache (a solver assembling a
+/// right-hand side row by row, say) instead of storing and re-reading a whole field.
+///
+/// # Panics
+/// If `x` does not have the face shape of `grid` or `row` is not as long as a row.
+#[track_caller]
+pub fn laplacian_face_rows<const D: usize>(
+    grid: &Grid<D>,
+    x: &FaceField<D>,
+    row: &mut [f64],
+    mut visit: impl FnMut(usize, &mut [f64]),
+) {
+    check_face(grid, x);
+    let rows = Rows::new(grid, x.shape());
+    assert_eq!(
+        row.len(),
+        rows.len(),
+        "laplacian_face_rows: row buffer length"
+    );
+    let ih2 = 1.0 / (grid.h() * grid.h());
+    let xs = x.as_slice();
+    rows.for_each(|outer, start| {
+        laplacian_row(&rows, xs, outer, start, ih2, row);
+        visit(start, row);
+    });
+}

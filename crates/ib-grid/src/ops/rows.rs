@@ -1,0 +1,197 @@
+//! Row-wise traversal of field arrays for stencil loops.
+//!
+//! Every operator in [`crate::ops`] walks its output array one *row* at a time, a row being a
+//! run of the last (contiguous) axis. A stencil point `i + s` (with `s` in `{-1, 0, 1}^D`) is
+//! reached in two parts: the shift along the outer axes picks a neighbouring row (computed once
+//! per row by [`Rows::start`]), and the shift along the last axis is an offset inside that row.
+//! [`row_apply`] runs the interior of a row on plain sub-slices, so the inner loop has no index
+//! arithmetic and no wrap-around test, and handles the two end points separately.
+//!
+//! Index wrapping asks the [`Boundary`] of the axis ([`wrap`]); only periodic axes exist today.
+
+use crate::grid::{Boundary, Grid, strides};
+
+/// Wraps index `i + s` on an axis of `n` points with boundary `b`.
+#[inline]
+pub(crate) fn wrap(b: Boundary, i: usize, s: isize, n: usize) -> usize {
+    match b {
+        Boundary::Periodic => {
+            let j = i as isize + s;
+            if j < 0 {
+                (j + n as isize) as usize
+            } else if j as usize >= n {
+                j as usize - n
+            } else {
+                j as usize
+            }
+        }
+    }
+}
+
+/// The rows of an array of a given shape on a grid.
+#[derive(Clone, Debug)]
+pub(crate) struct Rows<const D: usize> {
+    shape: [usize; D],
+    strides: [usize; D],
+    boundary: [Boundary; D],
+}
+
+impl<const D: usize> Rows<D> {
+    /// Rows of an array of `shape` living on `grid`.
+    pub(crate) fn new(grid: &Grid<D>, shape: [usize; D]) -> Self {
+        Self {
+            shape,
+            strides: strides(shape),
+            boundary: grid.boundaries(),
+        }
+    }
+
+    /// Length of a row (the size of the last axis).
+    #[inline]
+    pub(crate) fn len(&self) -> usize {
+        self.shape[D - 1]
+    }
+
+    /// Linear offset of the start of the row through `outer` shifted by `shift` along the outer
+    /// axes (`outer[D - 1]` and `shift[D - 1]` are ignored).
+    #[inline]
+    pub(crate) fn start(&self, outer: [usize; D], shift: [isize; D]) -> usize {
+        let mut k = 0;
+        for d in 0..D - 1 {
+            k += wrap(self.boundary[d], outer[d], shift[d], self.shape[d]) * self.strides[d];
+        }
+        k
+    }
+
+    /// The row of `x` through `outer` shifted by `shift`, with the last-axis shift: the input
+    /// form [`row_apply`] takes.
+    #[inline]
+    pub(crate) fn row<'x>(
+        &self,
+        x: &'x [f64],
+        outer: [usize; D],
+        shift: [isize; D],
+    ) -> (&'x [f64], isize) {
+        let k = self.start(outer, shift);
+        (&x[k..k + self.len()], shift[D - 1])
+    }
+
+    /// Calls `f(outer, start)` for every row, in memory order; `outer[D - 1]` is 0.
+    pub(crate) fn for_each(&self, mut f: impl FnMut([usize; D], usize)) {
+        let rows: usize = self.shape[..D - 1].iter().product();
+        let mut outer = [0usize; D];
+        for r in 0..rows {
+            f(outer, r * self.len());
+            for d in (0..D - 1).rev() {
+                outer[d] += 1;
+                if outer[d] < self.shape[d] {
+                    break;
+                }
+                outer[d] = 0;
+            }
+        }
+    }
+
+    /// Boundary of the last axis.
+    #[inline]
+    pub(crate) fn last_boundary(&self) -> Boundary {
+        self.boundary[D - 1]
+    }
+}
+
+/// Unit shift `s` along axis `d`.
+#[inline]
+pub(crate) fn unit<const D: usize>(d: usize, s: isize) -> [isize; D] {
+    let mut e = [0; D];
+    e[d] = s;
+    e
+}
+
+/// Sum of shifts.
+#[inline]
+pub(crate) fn add<const D: usize>(a: [isize; D], b: [isize; D]) -> [isize; D] {
+    std::array::from_fn(|d| a[d] + b[d])
+}
+
+/// Applies a point kernel along one output row.
+///
+/// `inputs[q] = (row, s)` names a whole input row and a shift `s` in `{-1, 0, 1}` along the last
+/// axis; for each `j`, `f(&mut out[j], v)` is called with `v[q] = row[j + s]` (index wrapped
+/// through `b`, the boundary of the last axis). All rows have the length of `out`.
+#[inline(always)]
+pub(crate) fn row_apply<const K: usize>(
+    b: Boundary,
+    out: &mut [f64],
+    inputs: [(&[f64], isize); K],
+    mut f: impl FnMut(&mut f64, [f64; K]),
+) {
+    let n = out.len();
+    let mut end = |j: usize, out: &mut [f64]| {
+        let v = std::array::from_fn(|q| inputs[q].0[wrap(b, j, inputs[q].1, n)]);
+        f(&mut out[j], v);
+    };
+    if n <= 2 {
+        for j in 0..n {
+            end(j, out);
+        }
+        return;
+    }
+    end(0, out);
+    end(n - 1, out);
+    let m = n - 2;
+    let win: [&[f64]; K] = std::array::from_fn(|q| {
+        let lo = (1 + inputs[q].1) as usize;
+        &inputs[q].0[lo..lo + m]
+    });
+    let inner = &mut out[1..n - 1];
+    for w in &win {
+        assert_eq!(w.len(), inner.len());
+    }
+    for j in 0..m {
+        let v = std::array::from_fn(|q| win[q][j]);
+        f(&mut inner[j], v);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn periodic_wrap() {
+        let b = Boundary::Periodic;
+        assert_eq!(wrap(b, 0, -1, 5), 4);
+        assert_eq!(wrap(b, 4, 1, 5), 0);
+        assert_eq!(wrap(b, 2, 1, 5), 3);
+    }
+
+    #[test]
+    fn rows_visit_every_row_once_with_wrapped_neighbours() {
+        let g = Grid::<3>::periodic([2, 3, 4], 1.0, [0.0; 3]).unwrap();
+        let rows = Rows::new(&g, [2, 3, 4]);
+        let mut seen = Vec::new();
+        rows.for_each(|outer, start| {
+            assert_eq!(rows.start(outer, [0; 3]), start);
+            seen.push(start);
+        });
+        assert_eq!(seen, (0..6).map(|r| 4 * r).collect::<Vec<_>>());
+        assert_eq!(rows.start([0, 0, 0], [-1, -1, 0]), 12 + 8);
+    }
+
+    #[test]
+    fn row_apply_wraps_the_last_axis() {
+        for n in 2..6 {
+            let x: Vec<f64> = (0..n).map(|j| j as f64).collect();
+            let mut out = vec![0.0; n];
+            row_apply(Boundary::Periodic, &mut out, [(&x, 1), (&x, -1)], |o, v| {
+                *o = v[0] * 10.0 + v[1]
+            });
+            for j in 0..n {
+                assert_eq!(
+                    out[j],
+                    ((j + 1) % n) as f64 * 10.0 + ((j + n - 1) % n) as f64
+                );
+            }
+        }
+    }
+}

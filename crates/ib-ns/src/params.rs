@@ -1,0 +1,73 @@
+//! Physical parameters of the fluid and the choice of advection scheme.
+
+use crate::error::FluidError;
+use ib_grid::AdvectionForm;
+
+/// How the nonlinear term `rho (u . grad) u` is treated.
+///
+/// The spatial forms are those of [`ib_grid::ops::advection`]; in time the term is explicit and
+/// second order (see [`crate::PeriodicFftSolver`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Advection {
+    /// No advection at all: the unsteady Stokes equations. The term is never computed.
+    None,
+    /// `u . grad u` (advective form).
+    Advective,
+    /// `div(u u)` (conservative form).
+    Conservative,
+    /// The mean of the two; conserves the discrete kinetic energy exactly.
+    #[default]
+    SkewSymmetric,
+}
+
+impl Advection {
+    /// The spatial form, or `None` for Stokes flow.
+    pub fn form(self) -> Option<AdvectionForm> {
+        match self {
+            Advection::None => None,
+            Advection::Advective => Some(AdvectionForm::Advective),
+            Advection::Conservative => Some(AdvectionForm::Conservative),
+            Advection::SkewSymmetric => Some(AdvectionForm::SkewSymmetric),
+        }
+    }
+}
+
+/// Uniform density, dynamic viscosity and advection scheme of the fluid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct FluidParams {
+    /// Mass density `rho > 0`.
+    pub rho: f64,
+    /// Dynamic viscosity `mu >= 0` (the kinematic viscosity is `nu = mu / rho`).
+    pub mu: f64,
+    /// Advection scheme (`Advection::None` for Stokes flow).
+    pub advection: Advection,
+}
+
+impl FluidParams {
+    /// Checks that `rho` is positive and finite and `mu` non-negative and finite.
+    pub fn validate(&self) -> Result<(), FluidError> {
+        if !(self.rho.is_finite() && self.rho > 0.0) {
+            return Err(FluidError::BadParameter {
+                name: "rho",
+                value: self.rho,
+                requirement: "positive and finite",
+            });
+        }
+        if !(self.mu.is_finite() && self.mu >= 0.0) {
+            return Err(FluidError::BadParameter {
+                name: "mu",
+                value: self.mu,
+                requirement: "non-negative and finite",
+            });
+        }
+        Ok(())
+    }
+
+    /// Kinematic viscosity `mu / rho`.
+    pub fn nu(&self) -> f64 {
+        self.mu / self.rho
+    }
+}

@@ -1,0 +1,35 @@
+//! The role every fluid solver plays for the time stepper.
+
+use crate::error::FluidError;
+use crate::params::FluidParams;
+use crate::state::{FluidState, Forcing, StepInfo};
+use ib_grid::Grid;
+
+/// Advances the incompressible Navier–Stokes equations by one time step.
+///
+/// The contract of [`step`](FluidSolver::step): given `u^n` (and the history in `state`),
+/// the forcing at `t^{n+1/2}` and `dt`, overwrite `state` with `u^{n+1}`, `p^{n+1/2}` and the
+/// updated history. Implementations own all their scratch memory and do not allocate in `step`.
+pub trait FluidSolver<const D: usize>: Send {
+    /// Short name for logs and plans.
+    fn name(&self) -> &'static str;
+
+    /// The grid the solver was built for.
+    fn grid(&self) -> &Grid<D>;
+
+    /// The fluid parameters.
+    fn params(&self) -> &FluidParams;
+
+    /// Advances `state` by `dt` under `forcing`.
+    ///
+    /// # Errors
+    /// A bad `dt` or an unbalanced or non-finite source leave `state` untouched. A non-finite
+    /// result ([`FluidError::NonFinite`] for the velocity) is reported after the fact: `state`
+    /// then holds the non-finite values, and the caller should stop or restore a checkpoint.
+    fn step(
+        &mut self,
+        state: &mut FluidState<D>,
+        forcing: &Forcing<'_, D>,
+        dt: f64,
+    ) -> Result<StepInfo, FluidError>;
+}

@@ -1,0 +1,249 @@
+//! Multidimensional real-to-complex FFT of C-ordered arrays, planned once, allocation-free.
+//!
+//! The forward transform is a real FFT ([`realfft`]) of every row along the last (contiguous)
+//! axis, `n_{D-1}` reals to `m = n_{D-1}/2 + 1` complex values, followed by complex FFTs
+//! ([`rustfft`]) along every other axis of the half spectrum, of shape
+//! `[n_0, ..., n_{D-2}, m]`. Lines along a strided axis are gathered, a block of neighbouring
+//! lines at a time, into a contiguous buffer, transformed together and scattered back.
+//!
+//! Both directions are unnormalized: `inverse(forward(x)) = (n_0 ... n_{D-1}) x`.
+//! Mode `k` of the half spectrum is `sum_j x_j exp(-2 pi i sum_d k_d j_d / n_d)`.
+
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
+
+/// How many neighbouring strided lines are gathered and transformed together (measured best
+/// among 4..256 at 512^2 and 128^3).
+const LINES: usize = 8;
+
+/// Plans and scratch of the forward and inverse transforms of one array shape.
+pub(crate) struct RealFftNd<const D: usize> {
+    shape: [usize; D],
+    half_shape: [usize; D],
+    r2c: Arc<dyn RealToComplex<f64>>,
+    c2r: Arc<dyn ComplexToReal<f64>>,
+    /// Forward and inverse complex plans of the axes `0..D-1`.
+    fwd: Vec<Arc<dyn Fft<f64>>>,
+    inv: Vec<Arc<dyn Fft<f64>>>,
+    scratch: Vec<Complex<f64>>,
+    lines: Vec<Complex<f64>>,
+}
+
+impl<const D: usize> RealFftNd<D> {
+    /// Plans the transforms of real arrays of `shape`.
+    pub(crate) fn new(shape: [usize; D]) -> Self {
+        let nl = shape[D - 1];
+        let mut half_shape = shape;
+        half_shape[D - 1] = nl / 2 + 1;
+        let mut rp = RealFftPlanner::<f64>::new();
+        let r2c = rp.plan_fft_forward(nl);
+        let c2r = rp.plan_fft_inverse(nl);
+        let mut cp = FftPlanner::<f64>::new();
+        let fwd: Vec<_> = (0..D - 1).map(|d| cp.plan_fft_forward(shape[d])).collect();
+        let inv: Vec<_> = (0..D - 1).map(|d| cp.plan_fft_inverse(shape[d])).collect();
+        let scratch_len = fwd
+            .iter()
+            .chain(&inv)
+            .map(|f| f.get_inplace_scratch_len())
+            .chain([r2c.get_scratch_len(), c2r.get_scratch_len()])
+            .max()
+            .unwrap_or(0);
+        let lines_len = (0..D - 1)
+            .map(|d| block_width(inner(half_shape, d)) * shape[d])
+            .max()
+            .unwrap_or(0);
+        Self {
+            shape,
+            half_shape,
+            r2c,
+            c2r,
+            fwd,
+            inv,
+            scratch: vec![Complex::default(); scratch_len],
+            lines: vec![Complex::default(); lines_len],
+        }
+    }
+
+    /// Shape of the half spectrum, `[n_0, ..., n_{D-2}, n_{D-1}/2 + 1]`.
+    pub(crate) fn half_shape(&self) -> [usize; D] {
+        self.half_shape
+    }
+
+    /// Number of complex values in the half spectrum.
+    pub(crate) fn half_len(&self) -> usize {
+        self.half_shape.iter().product()
+    }
+
+    /// Length of a real row (the last axis).
+    pub(crate) fn row_len(&self) -> usize {
+        self.shape[D - 1]
+    }
+
+    /// First half of a forward transform: the real FFT of one row `input` (destroyed) into
+    /// row `r` of the half spectrum `output`. Every row must be done before
+    /// [`forward_axes`](Self::forward_axes).
+    pub(crate) fn forward_row(&mut self, r: usize, input: &mut [f64], output: &mut [Complex<f64>]) {
+        let m = self.half_shape[D - 1];
+        self.r2c
+            .process_with_scratch(input, &mut output[r * m..(r + 1) * m], &mut self.scratch)
+            .expect("row lengths are fixed when the plans are made");
+    }
+
+    /// Second half of a forward transform: the complex FFTs along every axis but the last.
+    pub(crate) fn forward_axes(&mut self, output: &mut [Complex<f64>]) {
+        assert_eq!(output.len(), self.half_len());
+        for d in 0..D - 1 {
+            strided_fft(
+                &*self.fwd[d],
+                output,
+                self.half_shape,
+                d,
+                &mut self.lines,
+                &mut self.scratch,
+            );
+        }
+    }
+
+    /// Forward transform of `input` (destroyed) into `output`.
+    #[cfg(test)]
+    pub(crate) fn forward(&mut self, input: &mut [f64], output: &mut [Complex<f64>]) {
+        let nl = self.shape[D - 1];
+        assert_eq!(input.len(), self.shape.iter().product::<usize>());
+        assert_eq!(output.len(), self.half_len());
+        for (r, x) in input.chunks_exact_mut(nl).enumerate() {
+            self.forward_row(r, x, output);
+        }
+        self.forward_axes(output);
+    }
+
+    /// Inverse transform of the half spectrum `input` (destroyed) into `output`, unnormalized.
+    ///
+    /// The imaginary parts of the modes that must be real for a real signal (the first and, for
+    /// an even row length, last mode of every row) are set to zero before the last axis is
+    /// transformed: they are round-off, and dropping them keeps the real part.
+    pub(crate) fn inverse(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
+        let (nl, m) = (self.shape[D - 1], self.half_shape[D - 1]);
+        assert_eq!(output.len(), self.shape.iter().product::<usize>());
+        assert_eq!(input.len(), self.half_len());
+        for d in 0..D - 1 {
+            strided_fft(
+                &*self.inv[d],
+                input,
+                self.half_shape,
+                d,
+                &mut self.lines,
+                &mut self.scratch,
+            );
+        }
+        for (x, y) in input.chunks_exact_mut(m).zip(output.chunks_exact_mut(nl)) {
+            x[0].im = 0.0;
+            if nl % 2 == 0 {
+                x[m - 1].im = 0.0;
+            }
+            self.c2r
+                .process_with_scratch(x, y, &mut self.scratch)
+                .expect("row lengths are fixed when the plans are made");
+        }
+    }
+}
+
+/// Product of the extents after axis `d`.
+fn inner<const D: usize>(shape: [usize; D], d: usize) -> usize {
+    shape[d + 1..].iter().product()
+}
+
+/// How many neighbouring strided lines are transformed together.
+fn block_width(inner: usize) -> usize {
+    LINES.min(inner.max(1))
+}
+
+/// Transforms every line along axis `d` of the C-ordered complex array `data` of `shape`.
+fn strided_fft<const D: usize>(
+    fft: &dyn Fft<f64>,
+    data: &mut [Complex<f64>],
+    shape: [usize; D],
+    d: usize,
+    lines: &mut [Complex<f64>],
+    scratch: &mut [Complex<f64>],
+) {
+    let n = shape[d];
+    let inner = inner(shape, d);
+    let outer: usize = shape[..d].iter().product();
+    let bw = block_width(inner);
+    for o in 0..outer {
+        let slab = &mut data[o * n * inner..(o + 1) * n * inner];
+        let mut j0 = 0;
+        while j0 < inner {
+            let w = bw.min(inner - j0);
+            let buf = &mut lines[..w * n];
+            for i in 0..n {
+                let src = &slab[i * inner + j0..i * inner + j0 + w];
+                for (t, v) in src.iter().enumerate() {
+                    buf[t * n + i] = *v;
+                }
+            }
+            fft.process_with_scratch(buf, scratch);
+            for i in 0..n {
+                let dst = &mut slab[i * inner + j0..i * inner + j0 + w];
+                for (t, v) in dst.iter_mut().enumerate() {
+                    *v = buf[t * n + i];
+                }
+            }
+            j0 += w;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn naive_dft<const D: usize>(shape: [usize; D], x: &[f64], k: [usize; D]) -> Complex<f64> {
+        let mut s = Complex::default();
+        for (lin, &v) in x.iter().enumerate() {
+            let j = ib_grid::multi_index(shape, lin);
+            let phase: f64 = (0..D)
+                .map(|d| -2.0 * PI * (k[d] * j[d]) as f64 / shape[d] as f64)
+                .sum();
+            s += Complex::from_polar(v, phase);
+        }
+        s
+    }
+
+    fn check<const D: usize>(shape: [usize; D]) {
+        let n: usize = shape.iter().product();
+        let x: Vec<f64> = (0..n)
+            .map(|i| ((i * 7919) % 113) as f64 / 50.0 - 1.0)
+            .collect();
+        let mut f = RealFftNd::new(shape);
+        let mut spec = vec![Complex::default(); f.half_len()];
+        let mut work = x.clone();
+        f.forward(&mut work, &mut spec);
+        let hs = f.half_shape();
+        for (lin, s) in spec.iter().enumerate() {
+            let k = ib_grid::multi_index(hs, lin);
+            let e = naive_dft(shape, &x, k);
+            assert!(
+                (s - e).norm() < 1e-12 * n as f64,
+                "{shape:?} {k:?}: {s} vs {e}"
+            );
+        }
+        let mut back = vec![0.0; n];
+        f.inverse(&mut spec, &mut back);
+        for (a, b) in back.iter().zip(&x) {
+            assert!((a / n as f64 - b).abs() < 1e-14 * n as f64);
+        }
+    }
+
+    #[test]
+    fn matches_a_naive_dft_and_inverts() {
+        check([4, 6]);
+        check([5, 3]);
+        check([2, 2]);
+        check([3, 4, 5]);
+        check([2, 6, 3]);
+    }
+}

@@ -1,0 +1,146 @@
+//! Fourier symbols of the periodic MAC operators and the per-mode Crank–Nicolson solve.
+//!
+//! With `w_d = exp(2 pi i k_d / n_d)` the shift along axis `d`, the operators of
+//! [`ib_grid::ops`] are diagonal in the (index-based) discrete Fourier basis:
+//!
+//! ```text
+//!   divergence, face d -> cell    delta_d = (w_d - 1) / h
+//!   gradient,   cell -> face d    g_d     = (1 - conj(w_d)) / h
+//!   Laplacian (any location)      -lambda,  lambda = sum_d 4 sin^2(pi k_d / n_d) / h^2
+//! ```
+//!
+//! and `sum_d delta_d g_d = -lambda` (`D G = L`). For mode `k` the coupled system
+//! `A u + g p = r`, `sum_d delta_d u_d = s` with `A = rho/dt + mu lambda / 2` is solved by
+//!
+//! ```text
+//!   u*  = r / A
+//!   phi = (sum_d delta_d u*_d - s) / (-lambda)      (k != 0; phi = 0 for k = 0)
+//!   u_d = u*_d - g_d phi,    p = A phi
+//! ```
+//!
+//! The `k = 0` mode keeps `u = r / (rho/dt)`: the mean velocity is never projected, it changes
+//! only by the mean force, and the pressure has zero mean.
+
+use rustfft::num_complex::Complex;
+use std::f64::consts::PI;
+
+/// Per-axis symbol tables over the half-spectrum index range of each axis.
+pub(crate) struct Symbols<const D: usize> {
+    half_shape: [usize; D],
+    lambda: [Vec<f64>; D],
+    div: [Vec<Complex<f64>>; D],
+    grad: [Vec<Complex<f64>>; D],
+}
+
+impl<const D: usize> Symbols<D> {
+    /// Tables for a real grid of `n` cells of side `h` and the half spectrum of shape
+    /// `half_shape`.
+    pub(crate) fn new(n: [usize; D], h: f64, half_shape: [usize; D]) -> Self {
+        let shift = |d: usize, k: usize| {
+            // exp(2 pi i k / n), built from min(k, n - k) so that mode n - k is exactly the
+            // conjugate of mode k.
+            let nd = n[d];
+            let kk = k.min(nd - k);
+            let w = Complex::from_polar(1.0, 2.0 * PI * kk as f64 / nd as f64);
+            if kk == k { w } else { w.conj() }
+        };
+        let one = Complex::new(1.0, 0.0);
+        Self {
+            half_shape,
+            lambda: std::array::from_fn(|d| {
+                (0..half_shape[d])
+                    .map(|k| {
+                        let s = (PI * k.min(n[d] - k) as f64 / n[d] as f64).sin();
+                        4.0 * s * s / (h * h)
+                    })
+                    .collect()
+            }),
+            div: std::array::from_fn(|d| {
+                (0..half_shape[d])
+                    .map(|k| (shift(d, k) - one) / h)
+                    .collect()
+            }),
+            grad: std::array::from_fn(|d| {
+                (0..half_shape[d])
+                    .map(|k| (one - shift(d, k).conj()) / h)
+                    .collect()
+            }),
+        }
+    }
+
+    /// Solves every mode in place: `u[d]` holds `r_d` on entry and `u_d` on exit; `p` holds `s`
+    /// on entry when `with_source` (anything otherwise) and `p` on exit. Every output is
+    /// multiplied by `scale` (the inverse-FFT normalization); `a0 = rho/dt`, `b = mu/2`.
+    pub(crate) fn solve(
+        &self,
+        u: &mut [Vec<Complex<f64>>; D],
+        p: &mut [Complex<f64>],
+        with_source: bool,
+        a0: f64,
+        b: f64,
+        scale: f64,
+    ) {
+        let hs = self.half_shape;
+        let m = hs[D - 1];
+        let rows: usize = hs[..D - 1].iter().product();
+        let last = D - 1;
+        let (lam_l, div_l, grad_l) = (
+            &self.lambda[last][..m],
+            &self.div[last][..m],
+            &self.grad[last][..m],
+        );
+        let mut outer = [0usize; D];
+        for r in 0..rows {
+            let mut lam_o = 0.0;
+            let mut dsym = [Complex::default(); D];
+            let mut gsym = [Complex::default(); D];
+            for d in 0..last {
+                lam_o += self.lambda[d][outer[d]];
+                dsym[d] = self.div[d][outer[d]];
+                gsym[d] = self.grad[d][outer[d]];
+            }
+            let span = r * m..(r + 1) * m;
+            let mut urow = u.each_mut().map(|v| &mut v[span.clone()]);
+            let prow = &mut p[span.clone()];
+            // The k = 0 mode (lambda = 0) only occurs at the start of row 0.
+            let k0 = if r == 0 {
+                for ud in urow.iter_mut() {
+                    ud[0] *= scale / a0;
+                }
+                prow[0] = Complex::default();
+                1
+            } else {
+                0
+            };
+            for k in k0..m {
+                dsym[last] = div_l[k];
+                gsym[last] = grad_l[k];
+                let lam = lam_o + lam_l[k];
+                let a = a0 + b * lam;
+                let ia = scale / a;
+                let mut ustar = [Complex::default(); D];
+                let mut div = if with_source {
+                    -prow[k] * scale
+                } else {
+                    Complex::default()
+                };
+                for d in 0..D {
+                    ustar[d] = urow[d][k] * ia;
+                    div += dsym[d] * ustar[d];
+                }
+                let phi = div * (-1.0 / lam);
+                for d in 0..D {
+                    urow[d][k] = ustar[d] - gsym[d] * phi;
+                }
+                prow[k] = phi * a;
+            }
+            for d in (0..last).rev() {
+                outer[d] += 1;
+                if outer[d] < hs[d] {
+                    break;
+                }
+                outer[d] = 0;
+            }
+        }
+    }
+}

@@ -1,0 +1,240 @@
+//! Turning a checked case into a ready simulation: grid, solver, structures, sources, tracers.
+
+use crate::case::{Case, ForceSpec, InitialVelocity, ShapeSpec, TracerSpec};
+use crate::initial::exact_velocity;
+use crate::plan::Plan;
+use crate::simulation::{PointSource, Setup, Simulation};
+use ib_grid::{FaceVector, Grid};
+use ib_ns::{FluidParams, FluidState, PeriodicFftSolver};
+use ib_structure::builders::{self, Shape};
+use ib_structure::{BeamTarget, Beams, Springs, Structure, TargetMotion, Tethers, Topology};
+use thiserror::Error;
+
+/// A case that passed the file checks but could not be built.
+#[derive(Debug, Error)]
+pub enum BuildError {
+    /// The grid was refused.
+    #[error("grid: {0}")]
+    Grid(#[from] ib_grid::GridError),
+    /// The fluid solver was refused.
+    #[error("fluid solver: {0}")]
+    Fluid(#[from] ib_ns::FluidError),
+    /// A structure was refused.
+    #[error("structure `{name}`: {source}")]
+    Structure {
+        /// Structure name.
+        name: String,
+        /// Why.
+        source: ib_structure::StructureError,
+    },
+    /// The kernel does not fit on the grid.
+    #[error("kernel: {0}")]
+    Kernel(#[from] ib_delta::DeltaError),
+}
+
+fn arr<const D: usize>(v: &[f64]) -> [f64; D] {
+    std::array::from_fn(|d| v[d])
+}
+
+/// Builds the simulation of a case whose dimension is `D`.
+///
+/// # Panics
+/// If `case.dimension() != D` (the caller dispatches on the dimension).
+#[track_caller]
+pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
+    assert_eq!(case.dimension(), D, "case dimension does not match D");
+    let plan = Plan::new(case);
+    let n: [usize; D] = std::array::from_fn(|d| case.grid.cells[d]);
+    let grid = Grid::periodic(n, case.h(), arr(&case.grid.lower))?;
+    ib_delta::check_support(case.kernel, &grid)?;
+    let params = FluidParams {
+        rho: case.fluid.density.get(),
+        mu: case.fluid.viscosity.get(),
+        advection: case.fluid.advection,
+    };
+    let solver = PeriodicFftSolver::new(&grid, params)?;
+    let nu = params.mu / params.rho;
+    let u = match case.initial_velocity {
+        InitialVelocity::Rest => FaceVector::zeros(&grid),
+        init => FaceVector::from_fn(&grid, |x| {
+            exact_velocity(init, nu, params.rho, x, 0.0).unwrap_or([0.0; D])
+        }),
+    };
+    let fluid = FluidState::from_velocity(&grid, u);
+    let mut structures = Vec::with_capacity(case.structures.len());
+    for s in &case.structures {
+        structures.push(
+            build_structure::<D>(s).map_err(|source| BuildError::Structure {
+                name: s.name.clone(),
+                source,
+            })?,
+        );
+    }
+    let sources = case
+        .sources
+        .iter()
+        .map(|s| PointSource {
+            name: s.name.clone(),
+            position: arr(&s.position),
+            strength: s.strength,
+        })
+        .collect();
+    let tracers = case.tracers.iter().flat_map(tracer_points::<D>).collect();
+    let body_force = case.body_force.as_deref().map_or([0.0; D], arr);
+    Ok(Simulation::new(Setup {
+        grid,
+        kernel: case.kernel,
+        plan,
+        solver: Box::new(solver),
+        fluid,
+        structures,
+        tracers,
+        sources,
+        body_force,
+        dt: case.time.dt.get(),
+    }))
+}
+
+fn build_structure<const D: usize>(
+    s: &crate::case::StructureSpec,
+) -> Result<Structure<D>, ib_structure::StructureError> {
+    let shape: Shape<D> = match &s.shape {
+        ShapeSpec::Ellipse {
+            center,
+            semi_axes,
+            points,
+        } => lift(builders::ellipse(
+            arr(center),
+            semi_axes[0],
+            semi_axes[1],
+            points.get(),
+        )?),
+        ShapeSpec::Circle {
+            center,
+            radius,
+            points,
+        } => lift(builders::circle(arr(center), radius.get(), points.get())?),
+        ShapeSpec::Segment { start, end, points } => {
+            builders::segment::<D>(arr(start), arr(end), *points)?
+        }
+        ShapeSpec::Ellipsoid {
+            center,
+            radii,
+            refinement,
+        } => lift(builders::ellipsoid(arr(center), arr(radii), *refinement)?),
+        ShapeSpec::Sphere {
+            center,
+            radius,
+            refinement,
+        } => lift(builders::sphere(arr(center), radius.get(), *refinement)?),
+        ShapeSpec::Points(p) => Shape {
+            points: p.iter().map(|x| arr(x)).collect(),
+            topology: Topology::Points,
+        },
+    };
+    let points = &shape.points;
+    let mut models: Vec<Box<dyn ib_structure::ForceModel<D>>> = Vec::new();
+    for f in &s.forces {
+        match f {
+            ForceSpec::Springs {
+                stiffness,
+                rest_length,
+                law,
+                stiffness_scale,
+                rest_scale,
+            } => {
+                let mut springs =
+                    Springs::along_edges(&shape.edges(), points, stiffness.get(), *rest_length)?
+                        .with_law(*law)?;
+                if let Some(f) = stiffness_scale {
+                    springs = springs.with_stiffness_scale(*f)?;
+                }
+                if let Some(f) = rest_scale {
+                    springs = springs.with_rest_scale(*f)?;
+                }
+                models.push(Box::new(springs));
+            }
+            ForceSpec::Beams {
+                stiffness,
+                initial_curvature,
+            } => {
+                let target = if *initial_curvature {
+                    BeamTarget::Initial
+                } else {
+                    BeamTarget::Straight
+                };
+                let closed = matches!(shape.topology, Topology::ClosedCurve);
+                models.push(Box::new(Beams::along_curve(
+                    points.len(),
+                    closed,
+                    stiffness.get(),
+                    points,
+                    target,
+                )?));
+            }
+            ForceSpec::Tethers {
+                points: idx,
+                stiffness,
+            } => {
+                models.push(Box::new(Tethers::at_points(
+                    idx,
+                    points,
+                    stiffness.get(),
+                    TargetMotion::Fixed,
+                )?));
+            }
+        }
+    }
+    Structure::from_shape(s.name.clone(), shape, models)
+}
+
+/// Converts a builder's fixed-dimension shape to the case dimension (checked on load).
+fn lift<const E: usize, const D: usize>(s: Shape<E>) -> Shape<D> {
+    assert_eq!(E, D, "shape dimension checked on load");
+    Shape {
+        points: s
+            .points
+            .into_iter()
+            .map(|x| std::array::from_fn(|d| x[d]))
+            .collect(),
+        topology: s.topology,
+    }
+}
+
+fn tracer_points<const D: usize>(t: &TracerSpec) -> Vec<[f64; D]> {
+    match t {
+        TracerSpec::Line { start, end, points } => {
+            let n = (*points).max(1);
+            (0..n)
+                .map(|k| {
+                    let s = if n == 1 {
+                        0.0
+                    } else {
+                        k as f64 / (n - 1) as f64
+                    };
+                    std::array::from_fn(|d| start[d] + s * (end[d] - start[d]))
+                })
+                .collect()
+        }
+        TracerSpec::Lattice {
+            lower,
+            upper,
+            counts,
+        } => {
+            let total: usize = counts.iter().product();
+            (0..total)
+                .map(|k| {
+                    let mut rem = k;
+                    let mut x = [0.0; D];
+                    for d in (0..D).rev() {
+                        let i = rem % counts[d];
+                        rem /= counts[d];
+                        let s = (i as f64 + 0.5) / counts[d] as f64;
+                        x[d] = lower[d] + s * (upper[d] - lower[d]);
+                    }
+                    x
+                })
+                .collect()
+        }
+    }
+}

@@ -1,0 +1,357 @@
+//! Checks across fields of a parsed case: dimensions, domain, kernel support, names, indices.
+
+use super::schema::{Case, ForceSpec, InitialVelocity, ShapeSpec, TracerSpec};
+
+/// One problem found in a case: the field path, a text to find it by in the source, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Field path, e.g. `grid.cells[1]`.
+    pub field: String,
+    /// The key to look for in the source text (its first occurrence after `anchor`).
+    pub key: &'static str,
+    /// Index of the enclosing list entry whose occurrence to search from, as (key, n).
+    pub anchor: Option<(&'static str, usize)>,
+    /// The bad value and what is allowed.
+    pub message: String,
+}
+
+fn problem(field: String, key: &'static str, message: String) -> Problem {
+    Problem {
+        field,
+        key,
+        anchor: None,
+        message,
+    }
+}
+
+/// Checks the case; returns the first problem found.
+pub fn validate(case: &Case) -> Result<(), Problem> {
+    let d = case.grid.cells.len();
+    if d != 2 && d != 3 {
+        return Err(problem(
+            "grid.cells".into(),
+            "cells",
+            format!("has {d} entries: the dimension must be 2 or 3"),
+        ));
+    }
+    let len = |field: String, key: &'static str, v: &[f64]| -> Result<(), Problem> {
+        if v.len() != d {
+            return Err(problem(
+                field,
+                key,
+                format!("has {} entries, the case is {d}-dimensional", v.len()),
+            ));
+        }
+        if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+            return Err(problem(field, key, format!("value {x} must be finite")));
+        }
+        Ok(())
+    };
+    len("grid.lower".into(), "lower", &case.grid.lower)?;
+    len("grid.upper".into(), "upper", &case.grid.upper)?;
+    let width = case.kernel.width();
+    let mut h = Vec::with_capacity(d);
+    for a in 0..d {
+        let n = case.grid.cells[a];
+        if n < width.max(2) {
+            return Err(problem(
+                format!("grid.cells[{a}]"),
+                "cells",
+                format!(
+                    "value {n} is too small: the kernel {:?} spans {width} cells, so at least {} cells are needed",
+                    case.kernel,
+                    width.max(2)
+                ),
+            ));
+        }
+        let l = case.grid.upper[a] - case.grid.lower[a];
+        if l <= 0.0 {
+            return Err(problem(
+                format!("grid.upper[{a}]"),
+                "upper",
+                format!(
+                    "value {} must be greater than grid.lower[{a}] = {}",
+                    case.grid.upper[a], case.grid.lower[a]
+                ),
+            ));
+        }
+        h.push(l / n as f64);
+    }
+    for a in 1..d {
+        if ((h[a] - h[0]) / h[0]).abs() > 1e-10 {
+            return Err(problem(
+                format!("grid.cells[{a}]"),
+                "cells",
+                format!(
+                    "gives spacing {} on axis {a} but {} on axis 0: the spacing must be the same on every axis",
+                    h[a], h[0]
+                ),
+            ));
+        }
+    }
+    let flow_dim = match case.initial_velocity {
+        InitialVelocity::Rest => None,
+        InitialVelocity::TaylorGreen => Some(2),
+        InitialVelocity::Abc => Some(3),
+    };
+    if let Some(want) = flow_dim {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let box_ok = (0..d).all(|a| {
+            case.grid.lower[a].abs() < 1e-12 && (case.grid.upper[a] - two_pi).abs() < 1e-9
+        });
+        if want != d || !box_ok {
+            return Err(problem(
+                "initial_velocity".into(),
+                "initial_velocity",
+                format!(
+                    "value {:?} is a {want}D flow on the box [0, 2 pi]^{want}; this case is {d}D on {:?}..{:?}",
+                    case.initial_velocity, case.grid.lower, case.grid.upper
+                ),
+            ));
+        }
+    }
+    if let Some(b) = &case.body_force {
+        len("body_force".into(), "body_force", b)?;
+    }
+    let dt = case.time.dt.get();
+    let steps = (case.time.end_time.get() / dt).round();
+    let end = case.time.end_time.get();
+    if steps >= 1.0 && (steps * dt - end).abs() > 1e-9 * end {
+        return Err(problem(
+            "time.end_time".into(),
+            "end_time",
+            format!(
+                "value {end} is not a whole number of time steps dt = {dt} ({} steps): choose end_time = k dt",
+                end / dt
+            ),
+        ));
+    }
+    if steps < 1.0 {
+        return Err(problem(
+            "time.end_time".into(),
+            "end_time",
+            format!(
+                "value {} is shorter than one time step dt = {dt}",
+                case.time.end_time.get()
+            ),
+        ));
+    }
+    let inside =
+        |x: &[f64]| (0..d).all(|a| x[a] >= case.grid.lower[a] && x[a] <= case.grid.upper[a]);
+    let mut names = std::collections::HashSet::new();
+    for (i, s) in case.structures.iter().enumerate() {
+        let at = |field: &str, key: &'static str, message: String| Problem {
+            field: format!("structures[{i}].{field}"),
+            key,
+            anchor: Some(("name", i)),
+            message,
+        };
+        if s.name.is_empty()
+            || !s
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_')
+        {
+            return Err(at(
+                "name",
+                "name",
+                format!(
+                    "value {:?} is not allowed: use letters, digits and '_'",
+                    s.name
+                ),
+            ));
+        }
+        if ["fluid", "tracers", "diagnostics", "plan"].contains(&s.name.as_str()) {
+            return Err(at(
+                "name",
+                "name",
+                format!(
+                    "value {:?} is reserved for other output files: choose another name",
+                    s.name
+                ),
+            ));
+        }
+        if !names.insert(s.name.clone()) {
+            return Err(at(
+                "name",
+                "name",
+                format!(
+                    "value {:?} is used twice: structure names must be unique",
+                    s.name
+                ),
+            ));
+        }
+        let need_dim = |want: usize, what: &str| -> Result<(), Problem> {
+            if d != want {
+                Err(at(
+                    "shape",
+                    "shape",
+                    format!("{what} is a {want}D shape but the case is {d}D"),
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        let check_vec = |field: &str, key: &'static str, v: &[f64]| -> Result<(), Problem> {
+            len(String::new(), key, v).map_err(|p| at(field, key, p.message))
+        };
+        let check_inside = |field: &str, key: &'static str, x: &[f64]| -> Result<(), Problem> {
+            if inside(x) {
+                Ok(())
+            } else {
+                Err(at(
+                    field,
+                    key,
+                    format!(
+                        "a structure point {x:?} lies outside the domain {:?}..{:?}",
+                        case.grid.lower, case.grid.upper
+                    ),
+                ))
+            }
+        };
+        match &s.shape {
+            ShapeSpec::Ellipse {
+                center, semi_axes, ..
+            } => {
+                need_dim(2, "Ellipse")?;
+                check_vec("shape.center", "center", center)?;
+                check_vec("shape.semi_axes", "semi_axes", semi_axes)?;
+                if semi_axes.iter().any(|r| *r <= 0.0) {
+                    return Err(at(
+                        "shape.semi_axes",
+                        "semi_axes",
+                        format!("value {semi_axes:?} is not allowed: semi-axes must be positive"),
+                    ));
+                }
+                for a in 0..2 {
+                    for sgn in [-1.0, 1.0] {
+                        let mut x = center.clone();
+                        x[a] += sgn * semi_axes[a];
+                        check_inside("shape", "shape", &x)?;
+                    }
+                }
+            }
+            ShapeSpec::Circle { center, radius, .. } => {
+                need_dim(2, "Circle")?;
+                check_vec("shape.center", "center", center)?;
+                for a in 0..2 {
+                    for sgn in [-1.0, 1.0] {
+                        let mut x = center.clone();
+                        x[a] += sgn * radius.get();
+                        check_inside("shape", "shape", &x)?;
+                    }
+                }
+            }
+            ShapeSpec::Segment { start, end, points } => {
+                check_vec("shape.start", "start", start)?;
+                check_vec("shape.end", "end", end)?;
+                if *points < 2 {
+                    return Err(at(
+                        "shape.points",
+                        "points",
+                        format!("value {points} is not allowed: a segment needs at least 2 points"),
+                    ));
+                }
+                check_inside("shape.start", "start", start)?;
+                check_inside("shape.end", "end", end)?;
+            }
+            ShapeSpec::Ellipsoid { center, radii, .. } => {
+                need_dim(3, "Ellipsoid")?;
+                check_vec("shape.center", "center", center)?;
+                check_vec("shape.radii", "radii", radii)?;
+                if radii.iter().any(|r| *r <= 0.0) {
+                    return Err(at(
+                        "shape.radii",
+                        "radii",
+                        format!("value {radii:?} is not allowed: radii must be positive"),
+                    ));
+                }
+                for a in 0..3 {
+                    for sgn in [-1.0, 1.0] {
+                        let mut x = center.clone();
+                        x[a] += sgn * radii[a];
+                        check_inside("shape", "shape", &x)?;
+                    }
+                }
+            }
+            ShapeSpec::Sphere { center, radius, .. } => {
+                need_dim(3, "Sphere")?;
+                check_vec("shape.center", "center", center)?;
+                for a in 0..3 {
+                    for sgn in [-1.0, 1.0] {
+                        let mut x = center.clone();
+                        x[a] += sgn * radius.get();
+                        check_inside("shape", "shape", &x)?;
+                    }
+                }
+            }
+            ShapeSpec::Points(points) => {
+                for (k, x) in points.iter().enumerate() {
+                    check_vec(&format!("shape.Points[{k}]"), "Points", x)?;
+                    check_inside(&format!("shape.Points[{k}]"), "Points", x)?;
+                }
+            }
+        }
+        for (m, f) in s.forces.iter().enumerate() {
+            if let ForceSpec::Tethers { points, .. } = f {
+                let n = shape_point_count(&s.shape);
+                if let Some(&bad) = points.iter().find(|&&p| p >= n) {
+                    return Err(at(
+                        &format!("forces[{m}].points"),
+                        "points",
+                        format!(
+                            "index {bad} is out of range: the structure has {n} points (indices 0..{n})"
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    for (i, s) in case.sources.iter().enumerate() {
+        len(format!("sources[{i}].position"), "position", &s.position)?;
+        if !inside(&s.position) {
+            return Err(problem(
+                format!("sources[{i}].position"),
+                "position",
+                format!("value {:?} lies outside the domain", s.position),
+            ));
+        }
+    }
+    for (i, t) in case.tracers.iter().enumerate() {
+        let (a, b) = match t {
+            TracerSpec::Line { start, end, .. } => (start, end),
+            TracerSpec::Lattice { lower, upper, .. } => (lower, upper),
+        };
+        len(format!("tracers[{i}]"), "tracers", a)?;
+        len(format!("tracers[{i}]"), "tracers", b)?;
+        if !inside(a) || !inside(b) {
+            return Err(problem(
+                format!("tracers[{i}]"),
+                "tracers",
+                format!("markers {a:?}..{b:?} reach outside the domain"),
+            ));
+        }
+        if let TracerSpec::Lattice { counts, .. } = t
+            && (counts.len() != d || counts.contains(&0))
+        {
+            return Err(problem(
+                format!("tracers[{i}].counts"),
+                "counts",
+                format!("value {counts:?} must have {d} positive entries"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Number of points a shape places.
+pub fn shape_point_count(shape: &ShapeSpec) -> usize {
+    match shape {
+        ShapeSpec::Ellipse { points, .. } | ShapeSpec::Circle { points, .. } => points.get(),
+        ShapeSpec::Segment { points, .. } => *points,
+        ShapeSpec::Ellipsoid { refinement, .. } | ShapeSpec::Sphere { refinement, .. } => {
+            10 * 4usize.pow(*refinement as u32) + 2
+        }
+        ShapeSpec::Points(p) => p.len(),
+    }
+}

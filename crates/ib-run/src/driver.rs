@@ -1,0 +1,250 @@
+//! Running a case to its end: the time loop, outputs at each interval, and the run summary.
+//!
+//! Output directory layout:
+//!
+//! ```text
+//! DIR/diagnostics.csv        one row per output interval (see `diagnostics::columns`)
+//! DIR/plan.txt               the scene plan
+//! DIR/fluid.pvd              ParaView index of the fluid snapshots
+//! DIR/fluid_000100.vti       pressure, velocity (at cell centres), vorticity
+//! DIR/NAME.pvd, NAME_000100.vtp   points and links of structure NAME
+//! DIR/tracers.pvd, tracers_000100.vtp
+//! ```
+//!
+//! Every file is written atomically. A step that fails (a non-finite value, a solver error)
+//! stops the run with the error; what was written before it stays as it was.
+
+use crate::build::{BuildError, build};
+use crate::case::Case;
+use crate::diagnostics;
+use crate::output::{
+    CellDataRef, DiagnosticsCsv, PvdCollection, write_atomic, write_image_data, write_poly_data,
+};
+use crate::plan::Plan;
+use crate::simulation::{Simulation, StepError};
+use ib_grid::{CellField, Grid};
+use ib_structure::Topology;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+use thiserror::Error;
+
+/// Options of a run that are not part of the case.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Output directory (created if missing).
+    pub out_dir: PathBuf,
+}
+
+/// Hooks for progress reporting; every method has an empty default.
+pub trait Observer {
+    /// Called once the plan is made, before the first step.
+    fn started(&mut self, _plan: &Plan) {}
+    /// Called after each step.
+    fn stepped(&mut self, _step: usize, _t: f64) {}
+}
+
+/// An observer that does nothing.
+pub struct Silent;
+impl Observer for Silent {}
+
+/// What a finished run reports.
+#[derive(Clone, Debug)]
+pub struct RunSummary {
+    /// Steps taken.
+    pub steps: usize,
+    /// Final time.
+    pub t: f64,
+    /// Wall time of the time loop, seconds.
+    pub wall_s: f64,
+    /// Output directory.
+    pub out_dir: PathBuf,
+    /// The last diagnostics row, by column name.
+    pub last: Vec<(String, f64)>,
+}
+
+/// Why a run stopped.
+#[derive(Debug, Error)]
+pub enum RunError {
+    /// The case could not be built.
+    #[error(transparent)]
+    Build(#[from] BuildError),
+    /// A step failed.
+    #[error(
+        "step {step} (t = {t:.6e}) failed: {source}; the last good output is from step {last_output}"
+    )]
+    Step {
+        /// The failing step (1-based count of the step being taken).
+        step: usize,
+        /// Time before the step.
+        t: f64,
+        /// The error.
+        source: StepError,
+        /// Step of the last output written.
+        last_output: usize,
+    },
+    /// Writing output failed.
+    #[error("writing {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+    move |source| RunError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Runs a checked case to its end, writing outputs into `opts.out_dir`.
+pub fn run_case(
+    case: &Case,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+) -> Result<RunSummary, RunError> {
+    match case.dimension() {
+        2 => run_built(build::<2>(case)?, opts, obs),
+        3 => run_built(build::<3>(case)?, opts, obs),
+        d => unreachable!("dimension {d} is refused when the case is loaded"),
+    }
+}
+
+/// Runs a built simulation to the end of its plan.
+pub fn run_built<const D: usize>(
+    mut sim: Simulation<D>,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+) -> Result<RunSummary, RunError> {
+    let dir = &opts.out_dir;
+    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    let plan = sim.plan().clone();
+    tracing::info!("{plan}");
+    obs.started(&plan);
+    let plan_path = dir.join("plan.txt");
+    write_atomic(&plan_path, format!("{plan}\n").as_bytes()).map_err(io_err(&plan_path))?;
+    let mut out = Outputs::new(&sim, dir, plan.vtk);
+    out.write(&sim)?;
+    let start = Instant::now();
+    for _ in 0..plan.steps {
+        let t = sim.time();
+        if let Err(source) = sim.step() {
+            return Err(RunError::Step {
+                step: sim.step_index() + 1,
+                t,
+                source,
+                last_output: out.last_step,
+            });
+        }
+        obs.stepped(sim.step_index(), sim.time());
+        let k = sim.step_index();
+        if k % plan.output_interval == 0 || k == plan.steps {
+            out.write(&sim)?;
+        }
+    }
+    let wall_s = start.elapsed().as_secs_f64();
+    let last = diagnostics::columns(&sim)
+        .into_iter()
+        .zip(diagnostics::row(&sim))
+        .collect();
+    Ok(RunSummary {
+        steps: sim.step_index(),
+        t: sim.time(),
+        wall_s,
+        out_dir: dir.clone(),
+        last,
+    })
+}
+
+/// The writers of one run.
+struct Outputs {
+    dir: PathBuf,
+    csv: DiagnosticsCsv,
+    pvd: PvdCollection,
+    vtk: bool,
+    last_step: usize,
+}
+
+impl Outputs {
+    fn new<const D: usize>(sim: &Simulation<D>, dir: &Path, vtk: bool) -> Self {
+        Self {
+            dir: dir.to_path_buf(),
+            csv: DiagnosticsCsv::new(dir.join("diagnostics.csv"), diagnostics::columns(sim)),
+            pvd: PvdCollection::new(dir),
+            vtk,
+            last_step: 0,
+        }
+    }
+
+    fn write<const D: usize>(&mut self, sim: &Simulation<D>) -> Result<(), RunError> {
+        let _s = tracing::debug_span!("output", step = sim.step_index()).entered();
+        let step = sim.step_index();
+        let t = sim.time();
+        if self.vtk {
+            let name = format!("fluid_{step:06}.vti");
+            let path = self.dir.join(&name);
+            let grid = sim.grid();
+            let vel = cell_velocity(grid, &sim.fluid().u);
+            let vort = ib_grid::ops::vorticity(grid, &sim.fluid().u);
+            let mut fields: Vec<(&str, CellDataRef<'_, D>)> = vec![
+                ("pressure", CellDataRef::Scalar(sim.fluid().p.as_slice())),
+                (
+                    "velocity",
+                    CellDataRef::Vector(std::array::from_fn(|d| vel[d].as_slice())),
+                ),
+            ];
+            if D == 2 {
+                fields.push(("vorticity", CellDataRef::Scalar(vort[0].as_slice())));
+            } else {
+                fields.push((
+                    "vorticity",
+                    CellDataRef::Vector(std::array::from_fn(|d| vort[d].as_slice())),
+                ));
+            }
+            write_image_data(&path, grid, &fields).map_err(io_err(&path))?;
+            self.pvd.add("fluid", t, name).map_err(io_err(&path))?;
+            for b in sim.bodies() {
+                let sname = b.structure.name();
+                let name = format!("{sname}_{step:06}.vtp");
+                let path = self.dir.join(&name);
+                let (lines, triangles) = match b.structure.topology() {
+                    Topology::Surface { triangles, .. } => (Vec::new(), triangles.as_slice()),
+                    _ => (b.structure.edges(), &[][..]),
+                };
+                write_poly_data(&path, &b.x, &lines, triangles, &[]).map_err(io_err(&path))?;
+                self.pvd.add(sname, t, name).map_err(io_err(&path))?;
+            }
+            if !sim.tracers().is_empty() {
+                let name = format!("tracers_{step:06}.vtp");
+                let path = self.dir.join(&name);
+                write_poly_data(&path, sim.tracers(), &[], &[], &[]).map_err(io_err(&path))?;
+                self.pvd.add("tracers", t, name).map_err(io_err(&path))?;
+            }
+        }
+        self.csv.push_row(&diagnostics::row(sim));
+        let csv_path = self.dir.join("diagnostics.csv");
+        self.csv.flush().map_err(io_err(&csv_path))?;
+        self.last_step = step;
+        Ok(())
+    }
+}
+
+/// Face velocity averaged to cell centres, one cell field per component.
+fn cell_velocity<const D: usize>(grid: &Grid<D>, u: &ib_grid::FaceVector<D>) -> Vec<CellField<D>> {
+    (0..D)
+        .map(|d| {
+            let f = u.component(d);
+            let mut c = CellField::zeros(grid);
+            let shape = c.shape();
+            for (k, v) in c.as_mut_slice().iter_mut().enumerate() {
+                let i = ib_grid::multi_index(shape, k);
+                let mut up = i;
+                up[d] = (i[d] + 1) % shape[d];
+                *v = 0.5 * (f.get(i) + f.get(up));
+            }
+            c
+        })
+        .collect()
+}

@@ -1,0 +1,202 @@
+//! The scene plan: the stages a case needs, decided once before the first step.
+//!
+//! Only planned stages are built and run: without structures there is no spreading or
+//! interpolation, a Stokes case computes no advection, a case without sources builds no source
+//! field, and so on. The plan is logged at the start of a run and printed by `ib run`.
+
+use crate::case::{Case, ForceSpec, SolverChoice, shape_point_count};
+use ib_delta::KernelKind;
+use ib_ns::Advection;
+use std::fmt;
+
+/// The fluid solver the plan picked, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum FluidSolverKind {
+    /// Uniform density, every axis periodic: the whole step is diagonal in Fourier space.
+    PeriodicFft,
+}
+
+/// One structure in the plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StructurePlan {
+    /// Name.
+    pub name: String,
+    /// Number of Lagrangian points.
+    pub points: usize,
+    /// Force model names.
+    pub models: Vec<&'static str>,
+}
+
+/// The stages a case runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Dimension (2 or 3).
+    pub dimension: usize,
+    /// Cells per axis.
+    pub cells: Vec<usize>,
+    /// Fluid solver.
+    pub solver: FluidSolverKind,
+    /// Why that solver.
+    pub solver_reason: String,
+    /// Advection scheme (None: Stokes, the advection stage is skipped).
+    pub advection: Advection,
+    /// Kernel (used only if something is spread or interpolated).
+    pub kernel: KernelKind,
+    /// Structures (empty: no force spreading, no interpolation of structure velocities).
+    pub structures: Vec<StructurePlan>,
+    /// Whether excess mass is spread onto the grid (never yet: every structure is neutrally buoyant).
+    pub spread_mass: bool,
+    /// Number of point sources (0: no source field is built; div u = 0).
+    pub sources: usize,
+    /// Number of tracer markers (0: no tracer interpolation).
+    pub tracers: usize,
+    /// Whether a uniform body force acts.
+    pub body_force: bool,
+    /// Number of time steps.
+    pub steps: usize,
+    /// Steps between outputs.
+    pub output_interval: usize,
+    /// Whether VTK files are written.
+    pub vtk: bool,
+}
+
+impl Plan {
+    /// Decides the plan of a checked case.
+    pub fn new(case: &Case) -> Self {
+        let structures = case
+            .structures
+            .iter()
+            .map(|s| StructurePlan {
+                name: s.name.clone(),
+                points: shape_point_count(&s.shape),
+                models: s
+                    .forces
+                    .iter()
+                    .map(|f| match f {
+                        ForceSpec::Springs { .. } => "springs",
+                        ForceSpec::Beams { .. } => "beams",
+                        ForceSpec::Tethers { .. } => "tethers",
+                    })
+                    .collect(),
+            })
+            .collect();
+        let tracers = case
+            .tracers
+            .iter()
+            .map(|t| match t {
+                crate::case::TracerSpec::Line { points, .. } => *points,
+                crate::case::TracerSpec::Lattice { counts, .. } => counts.iter().product(),
+            })
+            .sum();
+        let solver_reason = match case.fluid.solver {
+            SolverChoice::Auto => {
+                "every axis is periodic and the density is uniform (no structure carries mass)"
+                    .to_string()
+            }
+            SolverChoice::PeriodicFft => "asked for by the case".to_string(),
+        };
+        Self {
+            dimension: case.dimension(),
+            cells: case.grid.cells.clone(),
+            solver: FluidSolverKind::PeriodicFft,
+            solver_reason,
+            advection: case.fluid.advection,
+            kernel: case.kernel,
+            structures,
+            spread_mass: false,
+            sources: case.sources.len(),
+            tracers,
+            body_force: case
+                .body_force
+                .as_ref()
+                .is_some_and(|b| b.iter().any(|v| *v != 0.0)),
+            steps: case.steps(),
+            output_interval: case.output.interval.max(1),
+            vtk: case.output.vtk,
+        }
+    }
+
+    /// True if anything is spread to or interpolated from the grid for structures.
+    pub fn has_structures(&self) -> bool {
+        !self.structures.is_empty()
+    }
+
+    /// True if the advection term is computed.
+    pub fn advects(&self) -> bool {
+        self.advection != Advection::None
+    }
+}
+
+fn on(b: bool) -> &'static str {
+    if b { "yes" } else { "skipped" }
+}
+
+impl fmt::Display for Plan {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let cells: Vec<String> = self.cells.iter().map(|n| n.to_string()).collect();
+        writeln!(f, "plan: {}D, grid {}", self.dimension, cells.join(" x "))?;
+        writeln!(
+            f,
+            "  fluid solver   {:?} ({})",
+            self.solver, self.solver_reason
+        )?;
+        writeln!(
+            f,
+            "  advection      {}",
+            if self.advects() {
+                format!("{:?}", self.advection)
+            } else {
+                "skipped (Stokes)".into()
+            }
+        )?;
+        if self.structures.is_empty() {
+            writeln!(
+                f,
+                "  structures     none: spreading and interpolation skipped"
+            )?;
+        } else {
+            writeln!(
+                f,
+                "  structures     {} (kernel {:?})",
+                self.structures.len(),
+                self.kernel
+            )?;
+            for s in &self.structures {
+                writeln!(
+                    f,
+                    "    {:<12} {} points, {}",
+                    s.name,
+                    s.points,
+                    s.models.join(" + ")
+                )?;
+            }
+        }
+        writeln!(f, "  mass spreading {}", on(self.spread_mass))?;
+        writeln!(
+            f,
+            "  sources        {}",
+            if self.sources > 0 {
+                format!("{} point sources + uniform external sink", self.sources)
+            } else {
+                "skipped".into()
+            }
+        )?;
+        writeln!(
+            f,
+            "  tracers        {}",
+            if self.tracers > 0 {
+                format!("{} markers", self.tracers)
+            } else {
+                "skipped".into()
+            }
+        )?;
+        writeln!(f, "  body force     {}", on(self.body_force))?;
+        write!(
+            f,
+            "  steps          {} (output every {}, VTK {})",
+            self.steps,
+            self.output_interval,
+            if self.vtk { "on" } else { "off" }
+        )
+    }
+}

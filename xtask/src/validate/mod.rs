@@ -1,0 +1,137 @@
+//! The validation harness: a registry of named validations, each measuring metrics from real
+//! runs and checking them against references; a table on stdout and
+//! `target/validation/NAME/summary.json`.
+
+mod membrane;
+mod metric;
+mod pressurized_circle;
+mod sphere;
+mod taylor_green;
+mod util;
+
+pub use metric::{Check, Metric};
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// A validation: its name and the function that runs it (`quick` selects the CI version).
+struct Validation {
+    name: &'static str,
+    about: &'static str,
+    run: fn(quick: bool, out: &std::path::Path) -> anyhow::Result<Vec<Metric>>,
+}
+
+const VALIDATIONS: &[Validation] = &[
+    Validation {
+        name: "taylor_green_2d",
+        about: "2D Taylor–Green vortex: velocity error order over three grids",
+        run: taylor_green::run_2d,
+    },
+    Validation {
+        name: "taylor_green_3d",
+        about: "3D exact Navier–Stokes solution: velocity error order over three grids",
+        run: taylor_green::run_3d,
+    },
+    Validation {
+        name: "membrane_2d",
+        about: "ellipse relaxing to a circle: final radius, pressure jump, area drift",
+        run: membrane::run,
+    },
+    Validation {
+        name: "pressurized_circle_2d",
+        about: "Laplace law: pressure jump K/R and L1 pressure error order",
+        run: pressurized_circle::run,
+    },
+    Validation {
+        name: "sphere_membrane_3d",
+        about: "ellipsoidal membrane relaxing to a sphere: volume drift and final shape",
+        run: sphere::run,
+    },
+];
+
+/// Workspace root (xtask lives one level below it).
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask is inside the workspace")
+        .to_path_buf()
+}
+
+/// Entry point of `cargo xtask validate`.
+pub fn main(names: &[String], all: bool, quick: bool, list: bool) -> ExitCode {
+    if list || (names.is_empty() && !all) {
+        for v in VALIDATIONS {
+            println!("{:<24} {}", v.name, v.about);
+        }
+        return if list {
+            ExitCode::SUCCESS
+        } else {
+            eprintln!("name validations to run, or --all");
+            ExitCode::from(2)
+        };
+    }
+    let mut chosen = Vec::new();
+    if all {
+        chosen.extend(VALIDATIONS.iter());
+    }
+    for n in names {
+        match VALIDATIONS.iter().find(|v| v.name == n) {
+            Some(v) => chosen.push(v),
+            None => {
+                eprintln!("unknown validation `{n}`; known: {}", known());
+                return ExitCode::from(2);
+            }
+        }
+    }
+    let mut failed = Vec::new();
+    for v in chosen {
+        let out = root().join("target").join("validation").join(v.name);
+        if let Err(e) = std::fs::create_dir_all(&out) {
+            eprintln!("{}: cannot create {}: {e}", v.name, out.display());
+            return ExitCode::FAILURE;
+        }
+        println!(
+            "== {} ({}){}",
+            v.name,
+            v.about,
+            if quick { " [quick]" } else { "" }
+        );
+        let start = Instant::now();
+        let result = (v.run)(quick, &out);
+        let wall_s = start.elapsed().as_secs_f64();
+        let metrics = match result {
+            Ok(m) => m,
+            Err(e) => {
+                eprintln!("{}: error: {e:#}", v.name);
+                failed.push(v.name);
+                continue;
+            }
+        };
+        metric::print_table(&metrics);
+        println!("   wall time {wall_s:.1} s");
+        if let Err(e) = metric::write_summary(&out, v.name, quick, &metrics, wall_s) {
+            eprintln!("{}: cannot write summary: {e}", v.name);
+            failed.push(v.name);
+            continue;
+        }
+        if metrics.iter().any(|m| !m.pass()) {
+            failed.push(v.name);
+        }
+    }
+    if failed.is_empty() {
+        println!("all validations passed");
+        ExitCode::SUCCESS
+    } else {
+        println!("FAILED: {}", failed.join(", "));
+        ExitCode::FAILURE
+    }
+}
+
+fn known() -> String {
+    VALIDATIONS
+        .iter()
+        .map(|v| v.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
