@@ -103,7 +103,7 @@ fn refused(text: &str) -> String {
 #[test]
 fn an_unknown_field_is_named_with_its_position() {
     let e = refused(&SMALL.replace("kernel: Ib4,", "kernel: Ib4,\n    colour: 3,"));
-    assert!(e.contains("bad.ron:7:"), "{e}");
+    assert!(e.contains("bad.ron:8:5:"), "{e}");
     assert!(e.contains("colour"), "{e}");
 }
 

@@ -10,7 +10,7 @@ fn case(text: &str) -> ib::run::case::Case {
 
 const FLUID_ONLY: &str = r#"Case(
     name: "fluid_only",
-    grid: (cells: [16, 16], lower: [0.0, 0.0], upper: [1.0, 1.0]),
+    grid: (cells: [16, 16], lower: [0.0, 0.0], upper: [6.283185307179586, 6.283185307179586]),
     fluid: (density: 1.0, viscosity: 0.1, advection: None),
     time: (dt: 0.01, end_time: 0.05),
     initial_velocity: TaylorGreen,
@@ -48,9 +48,9 @@ fn planned_stages_do_run() {
         .replace(
             "initial_velocity: TaylorGreen,",
             r#"initial_velocity: TaylorGreen,
-    structures: [(name: "c", shape: Circle(center: [0.5, 0.5], radius: 0.2, points: 30),
+    structures: [(name: "c", shape: Circle(center: [3.0, 3.0], radius: 1.0, points: 30),
                   forces: [Springs(stiffness: 1.0)])],
-    sources: [(name: "q", position: [0.3, 0.3], strength: Constant(0.1))],"#,
+    sources: [(name: "q", position: [1.0, 1.0], strength: Constant(0.1))],"#,
         );
     let c = case(&text);
     let mut sim = build::<2>(&c).unwrap();
@@ -64,7 +64,8 @@ fn planned_stages_do_run() {
             interpolate: 2 * n,
             spread: n,
             sources: n,
-            advection: n,
+            // the first step evaluates N twice (its midpoint predictor), then once per step
+            advection: n + 1,
             fluid: n
         }
     );

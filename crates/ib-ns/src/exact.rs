@@ -37,6 +37,50 @@ impl TaylorGreen2d {
     }
 }
 
+/// The 2D Taylor–Green vortex carried by a uniform flow `U` (a Galilean transform of
+/// [`TaylorGreen2d`], also an exact Navier–Stokes solution; IBAMR's test uses `U = (1, 1)`):
+///
+/// ```text
+///   u(x, t) = U + u_TG(x - U t, t),     p(x, t) = p_TG(x - U t, t)
+/// ```
+///
+/// Unlike the standing vortex, whose nonlinear term is a pure gradient that the projection
+/// removes, here `U . grad u_TG` is not a gradient, so the time discretization of advection
+/// shows in the velocity error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TranslatingTaylorGreen2d {
+    /// Kinematic viscosity `nu = mu / rho`.
+    pub nu: f64,
+    /// Density (scales the pressure).
+    pub rho: f64,
+    /// The uniform carrier velocity `U`.
+    pub carrier: [f64; 2],
+}
+
+impl TranslatingTaylorGreen2d {
+    fn standing(&self) -> TaylorGreen2d {
+        TaylorGreen2d {
+            nu: self.nu,
+            rho: self.rho,
+        }
+    }
+
+    fn moving(&self, x: [f64; 2], t: f64) -> [f64; 2] {
+        [x[0] - self.carrier[0] * t, x[1] - self.carrier[1] * t]
+    }
+
+    /// Velocity at `x` and time `t`.
+    pub fn velocity(&self, x: [f64; 2], t: f64) -> [f64; 2] {
+        let v = self.standing().velocity(self.moving(x, t), t);
+        [self.carrier[0] + v[0], self.carrier[1] + v[1]]
+    }
+
+    /// Pressure at `x` and time `t` (zero mean).
+    pub fn pressure(&self, x: [f64; 2], t: f64) -> f64 {
+        self.standing().pressure(self.moving(x, t), t)
+    }
+}
+
 /// The 3D Taylor–Green field `u = (sin x cos y cos z, -cos x sin y cos z, 0) e^{-3 nu t}`.
 ///
 /// It is an exact solution of the unsteady **Stokes** equations (with zero pressure) only: its

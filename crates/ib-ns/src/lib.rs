@@ -23,7 +23,7 @@
 //!   first advective step, which then uses a midpoint predictor). Saving `FluidState` is a full
 //!   checkpoint.
 //! - **Advection** ([`Advection`]): explicit, second order in time, with the centred MAC forms of
-//!   [`ib_grid::ops::advection`]; `Advection::None` is Stokes flow and skips the term entirely.
+//!   [`ib_grid::ops::advection()`]; `Advection::None` is Stokes flow and skips the term entirely.
 //! - **FFT normalization**: forward and inverse transforms are both unnormalized; the
 //!   `1 / (n_0 ... n_{D-1})` factor is folded into the Fourier-space solve.
 //! - **Mean flow**: the `k = 0` Fourier mode is not projected, so the mean velocity obeys

@@ -5,7 +5,7 @@ use ib_grid::AdvectionForm;
 
 /// How the nonlinear term `rho (u . grad) u` is treated.
 ///
-/// The spatial forms are those of [`ib_grid::ops::advection`]; in time the term is explicit and
+/// The spatial forms are those of [`ib_grid::ops::advection()`]; in time the term is explicit and
 /// second order (see [`crate::PeriodicFftSolver`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

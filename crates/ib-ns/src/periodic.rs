@@ -1,48 +1,4 @@
-//! The uniform-density solver for fully periodic grids: one exact Fourier-space solve per step.
-//!
-//! # The step
-//!
-//! For `u^n` given, [`PeriodicFftSolver::step`] solves exactly (to round-off) the coupled
-//! Crank–Nicolson system
-//!
-//! ```text
-//!   rho ((u^{n+1} - u^n)/dt + N^{n+1/2}) + G p^{n+1/2} = mu L (u^{n+1} + u^n)/2 + f + body
-//!   D u^{n+1} = s
-//! ```
-//!
-//! 1. The right-hand side `r = rho/dt u^n + mu/2 L u^n - rho N^{n+1/2} + f + body` is built in
-//!    real space with the stencils of [`ib_grid::ops`], one component at a time, and each
-//!    component is transformed forward once (and `s`, if present).
-//! 2. The Helmholtz solve and the projection are done mode by mode in Fourier space (see the
-//!    symbols in the private `symbols` module: `u* = r / A`, `phi = (D u* - s) / (-lambda)`,
-//!    `u = u* - G phi`, `p = A phi`, `A = rho/dt + mu lambda/2`).
-//! 3. The `D` velocity components and the pressure are transformed back.
-//!
-//! That is `D` forward and `D + 1` inverse transforms (plus one forward with a source), and
-//! `max |D u^{n+1} - s|` sits at round-off.
-//!
-//! # Advection in time
-//!
-//! `N^{n+1/2}` is explicit and second order:
-//! - with history (`state.dt_prev = Some(dt_prev)`): variable-step Adams–Bashforth 2,
-//!   `N^{n+1/2} = (1 + r/2) N(u^n) - (r/2) N(u^{n-1})`, `r = dt / dt_prev`;
-//! - on the first step (no history): a midpoint predictor. The same system is solved over
-//!   `dt/2` with `N(u^n)`, giving a divergence-free `u~^{n+1/2}`, and `N^{n+1/2} = N(u~^{n+1/2})`.
-//!
-//! Either way the step leaves `N(u^n)` in `state.n_prev` and `dt` in `state.dt_prev`.
-//! With [`Advection::None`](crate::Advection::None) the term is never computed and the history
-//! is left untouched.
-//!
-//! # Normalization
-//!
-//! The transforms are unnormalized in both directions; the factor `1 / (n_0 ... n_{D-1})` is
-//! folded into the per-mode solve, so no separate scaling pass is made.
-//!
-//! # Memory
-//!
-//! Plans, symbol tables and every buffer (one real row-major scratch array, `D + 1` half spectra,
-//! the advection and predictor fields, one cell field for the divergence check) are allocated in
-//! [`PeriodicFftSolver::new`]; `step` allocates nothing.
+//! The uniform-density solver for fully periodic grids (see [`PeriodicFftSolver`]).
 
 use crate::error::FluidError;
 use crate::params::FluidParams;
@@ -172,8 +128,54 @@ impl<const D: usize> Spectral<D> {
 
 /// Exact Crank–Nicolson/projection solver for uniform density on a fully periodic grid.
 ///
-/// See the [module documentation](self) for the scheme, the advection time discretization and
-/// the FFT normalization.
+/// # The step
+///
+/// For `u^n` given, [`step`](FluidSolver::step) solves exactly (to round-off) the coupled
+/// Crank–Nicolson system
+///
+/// ```text
+///   rho ((u^{n+1} - u^n)/dt + N^{n+1/2}) + G p^{n+1/2} = mu L (u^{n+1} + u^n)/2 + f + body
+///   D u^{n+1} = s
+/// ```
+///
+/// 1. The right-hand side `r = rho/dt u^n + mu/2 L u^n - rho N^{n+1/2} + f + body` is built in
+///    real space with the stencils of [`ib_grid::ops`], one component and one row at a time,
+///    each row going straight into its real FFT while in cache; each component (and `s`, if
+///    present) is transformed forward once.
+/// 2. The Helmholtz solve and the projection are done mode by mode in Fourier space. With
+///    `w_d = exp(2 pi i k_d / n_d)`, the MAC operators have the exact symbols
+///    `D_d = (w_d - 1)/h` (divergence), `G_d = (1 - conj(w_d))/h` (gradient) and
+///    `-lambda = -sum_d 4 sin^2(pi k_d / n_d)/h^2` (Laplacian, at every location), so with
+///    `A = rho/dt + mu lambda/2`:
+///    `u* = r / A`, `phi = (sum_d D_d u*_d - s) / (-lambda)` (`phi = 0` for `k = 0`),
+///    `u_d = u*_d - G_d phi`, `p = A phi`.
+/// 3. The `D` velocity components and the pressure are transformed back.
+///
+/// That is `D` forward and `D + 1` inverse transforms (plus one forward with a source), and
+/// `max |D u^{n+1} - s|` sits at round-off.
+///
+/// # Advection in time
+///
+/// `N^{n+1/2}` is explicit and second order:
+/// - with history (`state.dt_prev = Some(dt_prev)`): variable-step Adams–Bashforth 2,
+///   `N^{n+1/2} = (1 + r/2) N(u^n) - (r/2) N(u^{n-1})`, `r = dt / dt_prev`;
+/// - on the first step (no history): a midpoint predictor. The same system is solved over
+///   `dt/2` with `N(u^n)`, giving a divergence-free `u~^{n+1/2}`, and `N^{n+1/2} = N(u~^{n+1/2})`.
+///
+/// Either way the step leaves `N(u^n)` in `state.n_prev` and `dt` in `state.dt_prev`.
+/// With [`Advection::None`](crate::Advection::None) the term is never computed and the history
+/// is left untouched.
+///
+/// # Normalization
+///
+/// The transforms are unnormalized in both directions; the factor `1 / (n_0 ... n_{D-1})` is
+/// folded into the per-mode solve, so no separate scaling pass is made.
+///
+/// # Memory
+///
+/// Plans, symbol tables and every buffer (one real row-major scratch array, `D + 1` half spectra,
+/// the advection and predictor fields, one cell field for the divergence check) are allocated in
+/// [`new`](Self::new); `step` allocates nothing.
 pub struct PeriodicFftSolver<const D: usize> {
     grid: Grid<D>,
     params: FluidParams,
@@ -217,7 +219,7 @@ impl<const D: usize> PeriodicFftSolver<D> {
     /// Whether `step` transforms the pressure back into `state.p` (the default). Turning it off
     /// saves one inverse transform per step when the pressure is not looked at (between
     /// outputs, say); `state.p` then keeps its old value. The velocity is unaffected: the
-    /// scheme is not incremental in the pressure.
+    /// scheme is not incremental in the pressure. Same as [`FluidSolver::set_pressure_output`].
     pub fn set_pressure_output(&mut self, on: bool) {
         self.pressure = on;
     }
@@ -269,6 +271,10 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
         &self.params
     }
 
+    fn set_pressure_output(&mut self, on: bool) {
+        self.pressure = on;
+    }
+
     /// # Panics
     /// If a field of `state` or `forcing` does not match the solver grid.
     #[track_caller]
@@ -301,6 +307,11 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
         }
         let (g, params) = (&self.grid, &self.params);
         let form = params.advection.form();
+        let advection_evaluations = match (form, state.dt_prev) {
+            (None, _) => 0,
+            (Some(_), Some(_)) => 1,
+            (Some(_), None) => 2,
+        };
         let adv_terms = match form {
             None => [None, None],
             Some(form) => {
@@ -356,6 +367,7 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
             max_div,
             max_velocity,
             cfl: max_velocity * dt / g.h(),
+            advection_evaluations,
         })
     }
 }

@@ -20,6 +20,11 @@ pub trait FluidSolver<const D: usize>: Send {
     /// The fluid parameters.
     fn params(&self) -> &FluidParams;
 
+    /// Whether `step` computes the pressure `p^{n+1/2}` (on by default). The velocity does not
+    /// depend on it; turning it off between outputs saves the pressure solve or transform, and
+    /// `state.p` then keeps its last computed value.
+    fn set_pressure_output(&mut self, on: bool);
+
     /// Advances `state` by `dt` under `forcing`.
     ///
     /// # Errors

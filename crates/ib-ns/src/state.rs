@@ -76,4 +76,7 @@ pub struct StepInfo {
     pub max_velocity: f64,
     /// Advective Courant number `max_velocity dt / h`.
     pub cfl: f64,
+    /// How many times the advection term `N(u)` was evaluated in this step: 0 for Stokes,
+    /// 1 for an Adams–Bashforth step, 2 for a first step with its midpoint predictor.
+    pub advection_evaluations: u32,
 }

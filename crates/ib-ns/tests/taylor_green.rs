@@ -7,8 +7,8 @@ use common::{box_grid, orders};
 use ib_grid::norms::{cell_error_modulo_constant, vector_error};
 use ib_grid::{FaceVector, Grid};
 use ib_ns::exact::{
-    AbcFlow, TaylorGreen2d, TaylorGreen3dStokes, crank_nicolson_amplification,
-    mac_laplacian_eigenvalue,
+    AbcFlow, TaylorGreen2d, TaylorGreen3dStokes, TranslatingTaylorGreen2d,
+    crank_nicolson_amplification, mac_laplacian_eigenvalue,
 };
 use ib_ns::{Advection, FluidParams, FluidSolver, FluidState, Forcing, PeriodicFftSolver};
 
@@ -66,13 +66,23 @@ fn ns_errors<const D: usize>(
     params: FluidParams,
     steps: usize,
     t_end: f64,
+    jitter: f64,
     u: impl Fn([f64; D], f64) -> [f64; D],
     p: impl Fn([f64; D], f64) -> f64,
 ) -> (f64, f64, f64) {
     let mut solver = PeriodicFftSolver::new(g, params).unwrap();
     let mut state = FluidState::from_velocity(g, FaceVector::from_fn(g, |x| u(x, 0.0)));
-    let dt = t_end / steps as f64;
-    for _ in 0..steps {
+    // steps alternate between (1 + jitter) and (1 - jitter) times the mean step
+    assert!(steps % 2 == 0);
+    let mean_dt = t_end / steps as f64;
+    let mut dt = mean_dt;
+    for k in 0..steps {
+        dt = mean_dt
+            * if k % 2 == 0 {
+                1.0 + jitter
+            } else {
+                1.0 - jitter
+            };
         let info = solver.step(&mut state, &Forcing::none(), dt).unwrap();
         assert!(info.max_div < 1e-12 * info.max_velocity / g.h());
     }
@@ -88,6 +98,7 @@ fn convergence<const D: usize>(
     ns: &[usize],
     max_norm_from: usize,
     steps_per_cell: f64,
+    jitter: f64,
     params: FluidParams,
     u: impl Fn([f64; D], f64) -> [f64; D] + Copy,
     p: impl Fn([f64; D], f64) -> f64 + Copy,
@@ -97,7 +108,7 @@ fn convergence<const D: usize>(
         .iter()
         .map(|&n| {
             let steps = (steps_per_cell * n as f64).round() as usize;
-            ns_errors(&box_grid::<D>(n), params, steps, t_end, u, p)
+            ns_errors(&box_grid::<D>(n), params, steps, t_end, jitter, u, p)
         })
         .collect();
     let l2: Vec<f64> = errs.iter().map(|e| e.0).collect();
@@ -140,6 +151,7 @@ fn navier_stokes_taylor_green_2d_converges_at_second_order() {
         &[16, 32, 64],
         0,
         1.0,
+        0.0,
         params,
         |x, t| tg.velocity(x, t),
         |x, t| tg.pressure(x, t),
@@ -168,8 +180,40 @@ fn navier_stokes_abc_flow_3d_converges_at_second_order() {
         // pressure from 8 to 16); from 16 to 32 they are 1.97.
         1,
         1.0,
+        0.0,
         params,
         |x, t| abc.velocity(x, t),
         |x, t| abc.pressure(x, t),
     );
+}
+
+/// The translating vortex makes the advection time error visible (the standing vortex's
+/// nonlinear term is a gradient): second order with constant steps, and with variable steps
+/// (alternating 1.3 and 0.7 times the mean), which exercise the variable-step Adams–Bashforth
+/// weights.
+#[test]
+fn translating_taylor_green_keeps_second_order_with_variable_steps() {
+    let (rho, nu) = (1.0, 0.05);
+    let tg = TranslatingTaylorGreen2d {
+        nu,
+        rho,
+        carrier: [1.0, 0.5],
+    };
+    let params = FluidParams {
+        rho,
+        mu: nu * rho,
+        advection: Advection::SkewSymmetric,
+    };
+    for jitter in [0.0, 0.3] {
+        convergence::<2>(
+            &format!("translating Taylor-Green 2D, dt jitter {jitter}"),
+            &[16, 32, 64],
+            0,
+            1.0,
+            jitter,
+            params,
+            |x, t| tg.velocity(x, t),
+            |x, t| tg.pressure(x, t),
+        );
+    }
 }

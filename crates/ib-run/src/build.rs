@@ -80,7 +80,11 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         })
         .collect();
     let tracers = case.tracers.iter().flat_map(tracer_points::<D>).collect();
-    let body_force = case.body_force.as_deref().map_or([0.0; D], arr);
+    let body_force = if case.body_force.is_empty() {
+        [0.0; D]
+    } else {
+        arr(&case.body_force)
+    };
     Ok(Simulation::new(Setup {
         grid,
         kernel: case.kernel,

@@ -130,6 +130,8 @@ pub fn run_built<const D: usize>(
     let start = Instant::now();
     for _ in 0..plan.steps {
         let t = sim.time();
+        let next = sim.step_index() + 1;
+        sim.set_pressure_output(next % plan.output_interval == 0 || next == plan.steps);
         if let Err(source) = sim.step() {
             return Err(RunError::Step {
                 step: sim.step_index() + 1,
@@ -235,15 +237,8 @@ impl Outputs {
 fn cell_velocity<const D: usize>(grid: &Grid<D>, u: &ib_grid::FaceVector<D>) -> Vec<CellField<D>> {
     (0..D)
         .map(|d| {
-            let f = u.component(d);
             let mut c = CellField::zeros(grid);
-            let shape = c.shape();
-            for (k, v) in c.as_mut_slice().iter_mut().enumerate() {
-                let i = ib_grid::multi_index(shape, k);
-                let mut up = i;
-                up[d] = (i[d] + 1) % shape[d];
-                *v = 0.5 * (f.get(i) + f.get(up));
-            }
+            ib_grid::ops::face_to_cell(grid, u.component(d), &mut c);
             c
         })
         .collect()

@@ -106,10 +106,7 @@ impl Plan {
             spread_mass: false,
             sources: case.sources.len(),
             tracers,
-            body_force: case
-                .body_force
-                .as_ref()
-                .is_some_and(|b| b.iter().any(|v| *v != 0.0)),
+            body_force: case.body_force.iter().any(|v| *v != 0.0),
             steps: case.steps(),
             output_interval: case.output.interval.max(1),
             vtk: case.output.vtk,

@@ -66,7 +66,7 @@ pub struct StageCounts {
     pub spread: u64,
     /// Source field constructions.
     pub sources: u64,
-    /// Fluid steps in which the advection term was evaluated.
+    /// Evaluations of the advection term, as the fluid solver reports them.
     pub advection: u64,
     /// Fluid steps.
     pub fluid: u64,
@@ -235,6 +235,12 @@ impl<const D: usize> Simulation<D> {
         self.last_info.as_ref()
     }
 
+    /// Whether the next steps compute the pressure (on at the start; the velocity does not
+    /// depend on it, so a driver turns it off between outputs).
+    pub fn set_pressure_output(&mut self, on: bool) {
+        self.solver.set_pressure_output(on);
+    }
+
     /// Total elastic energy of all structures at the current positions and time.
     pub fn elastic_energy(&self) -> f64 {
         self.bodies
@@ -317,9 +323,7 @@ impl<const D: usize> Simulation<D> {
             self.solver.step(&mut self.fluid, &forcing, dt)?
         };
         self.counts.fluid += 1;
-        if self.plan.advects() {
-            self.counts.advection += 1;
-        }
+        self.counts.advection += u64::from(info.advection_evaluations);
         // 5. Full step of the points with J(X^{n+1/2}) (u^n + u^{n+1})/2.
         if moving {
             let _s = tracing::trace_span!("interpolate_half").entered();
@@ -352,7 +356,7 @@ impl<const D: usize> Simulation<D> {
         self.step += 1;
         self.t = self.step as f64 * dt;
         self.check_finite()?;
-        self.last_info = Some(info.clone());
+        self.last_info = Some(info);
         Ok(info)
     }
 

@@ -80,18 +80,6 @@ pub fn radii<const D: usize>(x: &[[f64; D]], c: [f64; D]) -> Vec<f64> {
         .collect()
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn fitted_order_recovers_a_power_law() {
-        let h = [0.1, 0.05, 0.025];
-        let e: Vec<f64> = h.iter().map(|v: &f64| 3.0 * v.powf(1.7)).collect();
-        assert!((fitted_order(&h, &e) - 1.7).abs() < 1e-12);
-    }
-}
-
 /// Scales a 2D case with one closed curve under tension by `factor`: cells, curve points and
 /// link stiffness (kappa / ds) times `factor`, time step divided by it.
 pub fn refine_curve_case(case: &mut Case, factor: f64) {
@@ -137,4 +125,16 @@ pub fn circle_pressure_jump(
         }
     }
     si / ni as f64 - so / no as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fitted_order_recovers_a_power_law() {
+        let h = [0.1, 0.05, 0.025];
+        let e: Vec<f64> = h.iter().map(|v: &f64| 3.0 * v.powf(1.7)).collect();
+        assert!((fitted_order(&h, &e) - 1.7).abs() < 1e-12);
+    }
 }

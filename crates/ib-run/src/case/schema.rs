@@ -29,9 +29,10 @@ pub struct Case {
     /// Initial fluid velocity.
     #[serde(default)]
     pub initial_velocity: InitialVelocity,
-    /// Uniform body force density (force per unit volume), one entry per axis.
+    /// Uniform body force density (force per unit volume), one entry per axis; empty or
+    /// left out: none.
     #[serde(default)]
-    pub body_force: Option<Vec<f64>>,
+    pub body_force: Vec<f64>,
     /// Immersed elastic structures.
     #[serde(default)]
     pub structures: Vec<StructureSpec>,

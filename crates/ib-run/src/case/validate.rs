@@ -110,8 +110,8 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             ));
         }
     }
-    if let Some(b) = &case.body_force {
-        len("body_force".into(), "body_force", b)?;
+    if !case.body_force.is_empty() {
+        len("body_force".into(), "body_force", &case.body_force)?;
     }
     let dt = case.time.dt.get();
     let steps = (case.time.end_time.get() / dt).round();

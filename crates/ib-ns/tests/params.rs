@@ -1,0 +1,45 @@
+//! Fluid parameters: the advection schemes map to the grid's forms, and (feature `serde`) case
+//! files name the parameters and the scheme.
+
+use ib_ns::{Advection, AdvectionForm, FluidParams};
+
+#[test]
+fn advection_schemes_map_to_grid_forms() {
+    assert_eq!(Advection::None.form(), None);
+    assert_eq!(Advection::Advective.form(), Some(AdvectionForm::Advective));
+    assert_eq!(
+        Advection::Conservative.form(),
+        Some(AdvectionForm::Conservative)
+    );
+    assert_eq!(
+        Advection::SkewSymmetric.form(),
+        Some(AdvectionForm::SkewSymmetric)
+    );
+    assert_eq!(Advection::default(), Advection::SkewSymmetric);
+    let p = FluidParams {
+        rho: 2.0,
+        mu: 0.5,
+        advection: Advection::None,
+    };
+    assert_eq!(p.nu(), 0.25);
+    assert!(p.validate().is_ok());
+}
+
+#[cfg(feature = "serde")]
+#[test]
+fn fluid_params_round_trip_and_reject_unknown_fields() {
+    let p = FluidParams {
+        rho: 1.5,
+        mu: 0.01,
+        advection: Advection::Conservative,
+    };
+    let text = serde_json::to_string(&p).unwrap();
+    assert_eq!(text, r#"{"rho":1.5,"mu":0.01,"advection":"Conservative"}"#);
+    assert_eq!(serde_json::from_str::<FluidParams>(&text).unwrap(), p);
+    for name in ["None", "Advective", "Conservative", "SkewSymmetric"] {
+        let a: Advection = serde_json::from_str(&format!("\"{name}\"")).unwrap();
+        assert_eq!(format!("{a:?}"), name);
+    }
+    let bad = r#"{"rho":1.0,"mu":0.0,"advection":"None","nu":2}"#;
+    assert!(serde_json::from_str::<FluidParams>(bad).is_err());
+}
