@@ -12,15 +12,33 @@ use ib_delta::{
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
 use proptest::prelude::*;
 
+/// `F = S v` spread from the points `x`, a random face vector `u` and `J u` at the points.
+struct VectorRoundTrip<const D: usize> {
+    f: FaceVector<D>,
+    u: FaceVector<D>,
+    ju: Vec<[f64; D]>,
+}
+
+fn vector_round_trip<const D: usize>(
+    kind: KernelKind,
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    v: &[[f64; D]],
+    seed: u64,
+) -> VectorRoundTrip<D> {
+    let mut f = FaceVector::zeros(grid);
+    spread_vector(kind, grid, x, v, &mut f);
+    let u = random_face_vector(grid, seed);
+    let mut ju = vec![[0.0; D]; x.len()];
+    interpolate_vector(kind, grid, &u, x, &mut ju);
+    VectorRoundTrip { f, u, ju }
+}
+
 /// Spreading and interpolation agree with `delta_h` evaluated from its definition.
 fn matches_control<const D: usize>(kind: KernelKind, x: &[[f64; D]], v: &[[f64; D]], seed: u64) {
     let grid = grid::<D>();
     let dv = grid.cell_volume();
-    let mut f = FaceVector::zeros(&grid);
-    spread_vector(kind, &grid, x, v, &mut f);
-    let u = random_face_vector(&grid, seed);
-    let mut ju = vec![[0.0; D]; x.len()];
-    interpolate_vector(kind, &grid, &u, x, &mut ju);
+    let VectorRoundTrip { f, u, ju } = vector_round_trip(kind, &grid, x, v, seed);
     let mut want_ju = vec![[0.0; D]; x.len()];
     for d in 0..D {
         for (i, y) in points_of(&grid, Location::Face(d)) {
@@ -53,11 +71,7 @@ fn matches_control<const D: usize>(kind: KernelKind, x: &[[f64; D]], v: &[[f64; 
 fn adjoint<const D: usize>(kind: KernelKind, x: &[[f64; D]], v: &[[f64; D]], seed: u64) {
     let grid = grid::<D>();
     let dv = grid.cell_volume();
-    let mut f = FaceVector::zeros(&grid);
-    spread_vector(kind, &grid, x, v, &mut f);
-    let u = random_face_vector(&grid, seed);
-    let mut ju = vec![[0.0; D]; x.len()];
-    interpolate_vector(kind, &grid, &u, x, &mut ju);
+    let VectorRoundTrip { f, u, ju } = vector_round_trip(kind, &grid, x, v, seed);
     let lhs = f.dot(&u, dv);
     let rhs: f64 = v
         .iter()
@@ -205,6 +219,19 @@ fn images_agree<const D: usize>(kind: KernelKind, x: &[[f64; D]], v: &[[f64; D]]
     }
 }
 
+/// Runs `check` on the points and values of `t` for every kernel `kinds` keeps.
+fn for_kernels<const D: usize>(
+    t: &[([f64; D], [f64; D])],
+    kinds: impl Fn(KernelKind) -> bool,
+    check: impl Fn(KernelKind, &[[f64; D]], &[[f64; D]]),
+) {
+    let grid = grid::<D>();
+    let (x, v) = (positions(&grid, t), values(t));
+    for kind in KernelKind::ALL.into_iter().filter(|&k| kinds(k)) {
+        check(kind, &x, &v);
+    }
+}
+
 macro_rules! spread_properties {
     ($name:ident, $D:literal) => {
         mod $name {
@@ -217,51 +244,31 @@ macro_rules! spread_properties {
                 fn spread_and_interpolate_match_the_control(
                     t in points_and_values::<$D>(4), seed in any::<u64>()
                 ) {
-                    let grid = grid::<$D>();
-                    let (x, v) = (positions(&grid, &t), values(&t));
-                    for kind in KernelKind::ALL {
-                        matches_control(kind, &x, &v, seed);
-                    }
+                    for_kernels(&t, |_| true, |kind, x, v| matches_control(kind, x, v, seed));
                 }
 
                 #[test]
                 fn spread_is_the_adjoint_of_interpolate(
                     t in points_and_values::<$D>(12), seed in any::<u64>()
                 ) {
-                    let grid = grid::<$D>();
-                    let (x, v) = (positions(&grid, &t), values(&t));
-                    for kind in KernelKind::ALL {
-                        adjoint(kind, &x, &v, seed);
-                    }
+                    for_kernels(&t, |_| true, |kind, x, v| adjoint(kind, x, v, seed));
                 }
 
                 #[test]
                 fn spreading_conserves_force_and_mass(t in points_and_values::<$D>(12)) {
-                    let grid = grid::<$D>();
-                    let (x, v) = (positions(&grid, &t), values(&t));
-                    for kind in KernelKind::ALL {
-                        conserves_force(kind, &x, &v);
-                    }
+                    for_kernels(&t, |_| true, conserves_force);
                 }
 
                 #[test]
                 fn spreading_conserves_the_first_moment(t in points_and_values::<$D>(4)) {
-                    let grid = grid::<$D>();
-                    let (x, v) = (positions(&grid, &t), values(&t));
-                    for kind in KernelKind::ALL.into_iter().filter(|k| k.first_moment_vanishes()) {
-                        conserves_first_moment(kind, &x, &v);
-                    }
+                    for_kernels(&t, KernelKind::first_moment_vanishes, conserves_first_moment);
                 }
 
                 #[test]
                 fn periodic_images_are_equivalent(
                     t in points_and_values::<$D>(8), seed in any::<u64>()
                 ) {
-                    let grid = grid::<$D>();
-                    let (x, v) = (positions(&grid, &t), values(&t));
-                    for kind in KernelKind::ALL {
-                        images_agree(kind, &x, &v, seed);
-                    }
+                    for_kernels(&t, |_| true, |kind, x, v| images_agree(kind, x, v, seed));
                 }
             }
         }

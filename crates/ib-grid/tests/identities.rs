@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{Rng, box_grid, discrete_curl_field, random_cell, random_vector};
+use common::{box_grid, discrete_curl_field, random_cell, random_vector, seeded};
 use ib_grid::ops::{
     AdvectionForm, advection, divergence, gradient, kinetic_energy, laplacian_cell, laplacian_face,
     laplacian_vector, vorticity,
@@ -19,7 +19,7 @@ macro_rules! identity_tests {
             #[test]
             fn div_grad_is_the_cell_laplacian() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(1);
+                let mut rng = seeded(1);
                 let p = random_cell(&g, &mut rng);
                 let mut gp = FaceVector::zeros(&g);
                 let (mut dgp, mut lp) = (CellField::zeros(&g), CellField::zeros(&g));
@@ -40,7 +40,7 @@ macro_rules! identity_tests {
             #[test]
             fn gradient_is_minus_the_adjoint_of_divergence() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(2);
+                let mut rng = seeded(2);
                 let p = random_cell(&g, &mut rng);
                 let u = random_vector(&g, &mut rng);
                 let mut gp = FaceVector::zeros(&g);
@@ -64,7 +64,7 @@ macro_rules! identity_tests {
             #[test]
             fn curl_of_a_gradient_vanishes_and_curl_fields_are_divergence_free() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(3);
+                let mut rng = seeded(3);
                 let p = random_cell(&g, &mut rng);
                 let mut gp = FaceVector::zeros(&g);
                 gradient(&g, &p, &mut gp);
@@ -89,7 +89,7 @@ macro_rules! identity_tests {
             #[test]
             fn face_and_vector_laplacians_agree_with_the_cell_laplacian() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(4);
+                let mut rng = seeded(4);
                 let u = random_vector(&g, &mut rng);
                 let mut lu = FaceVector::zeros(&g);
                 laplacian_vector(&g, &u, &mut lu);
@@ -110,7 +110,7 @@ macro_rules! identity_tests {
             #[test]
             fn skew_symmetric_advection_conserves_energy_for_any_field() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(5);
+                let mut rng = seeded(5);
                 let u = random_vector(&g, &mut rng);
                 let mut nu = FaceVector::zeros(&g);
                 let dv = g.cell_volume();
@@ -128,7 +128,7 @@ macro_rules! identity_tests {
             #[test]
             fn all_forms_agree_and_conserve_energy_for_a_divergence_free_field() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(6);
+                let mut rng = seeded(6);
                 let u = discrete_curl_field(&g, &mut rng);
                 let dv = g.cell_volume();
                 let scale = u.dot(&u, dv) * u.max_abs() / g.h();
@@ -152,7 +152,7 @@ macro_rules! identity_tests {
             #[test]
             fn conservative_advection_conserves_momentum() {
                 let g = box_grid::<$d>($n);
-                let mut rng = Rng::new(7);
+                let mut rng = seeded(7);
                 let u = random_vector(&g, &mut rng);
                 let mut nu = FaceVector::zeros(&g);
                 advection(&g, &u, AdvectionForm::Conservative, &mut nu);

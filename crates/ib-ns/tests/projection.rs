@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{Rng, balanced_source, random_vector};
+use common::{balanced_source, random_vector, seeded};
 use ib_grid::ops::{advection, divergence, gradient, laplacian_vector};
 use ib_grid::{CellField, FaceVector, Grid};
 use ib_ns::{
@@ -140,7 +140,7 @@ macro_rules! projection_tests {
             #[test]
             fn divergence_matches_the_source_to_round_off() {
                 let g = grid();
-                let mut rng = Rng::new(11);
+                let mut rng = seeded(11);
                 for adv in [
                     Advection::None,
                     Advection::SkewSymmetric,
@@ -172,7 +172,7 @@ macro_rules! projection_tests {
             #[test]
             fn stokes_step_matches_a_dense_direct_solve() {
                 let g = Grid::<D>::periodic($tiny, 0.5, [0.0; D]).unwrap();
-                let mut rng = Rng::new(12);
+                let mut rng = seeded(12);
                 let p = params(Advection::None);
                 let u0 = random_vector(&g, &mut rng);
                 let f = random_vector(&g, &mut rng);
@@ -244,7 +244,7 @@ macro_rules! projection_tests {
             #[test]
             fn mean_velocity_follows_the_mean_force() {
                 let g = grid();
-                let mut rng = Rng::new(13);
+                let mut rng = seeded(13);
                 let p = params(Advection::Conservative);
                 let mut solver = PeriodicFftSolver::new(&g, p).unwrap();
                 let mut state = FluidState::from_velocity(&g, random_vector(&g, &mut rng));
@@ -270,7 +270,7 @@ macro_rules! projection_tests {
             #[test]
             fn history_holds_the_advection_of_the_previous_velocity() {
                 let g = grid();
-                let mut rng = Rng::new(14);
+                let mut rng = seeded(14);
                 let mut solver =
                     PeriodicFftSolver::new(&g, params(Advection::SkewSymmetric)).unwrap();
                 let mut state = FluidState::from_velocity(&g, random_vector(&g, &mut rng));
@@ -293,7 +293,7 @@ macro_rules! projection_tests {
             #[test]
             fn pressure_output_can_be_skipped_without_changing_the_velocity() {
                 let g = grid();
-                let mut rng = Rng::new(16);
+                let mut rng = seeded(16);
                 let u0 = random_vector(&g, &mut rng);
                 let f = random_vector(&g, &mut rng);
                 let forcing = Forcing {
@@ -320,7 +320,7 @@ macro_rules! projection_tests {
             #[test]
             fn bad_input_is_reported() {
                 let g = grid();
-                let mut rng = Rng::new(15);
+                let mut rng = seeded(15);
                 let mut solver = PeriodicFftSolver::new(&g, params(Advection::None)).unwrap();
                 let mut state = FluidState::new(&g);
                 let mut s = balanced_source(&g, &mut rng);

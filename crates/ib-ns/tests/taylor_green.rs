@@ -137,15 +137,20 @@ fn convergence<const D: usize>(
     }
 }
 
+/// Navier–Stokes parameters with kinematic viscosity `nu` and skew-symmetric advection.
+fn skew_symmetric(rho: f64, nu: f64) -> FluidParams {
+    FluidParams {
+        rho,
+        mu: nu * rho,
+        advection: Advection::SkewSymmetric,
+    }
+}
+
 #[test]
 fn navier_stokes_taylor_green_2d_converges_at_second_order() {
     let (rho, nu) = (1.0, 0.05);
     let tg = TaylorGreen2d { nu, rho };
-    let params = FluidParams {
-        rho,
-        mu: nu * rho,
-        advection: Advection::SkewSymmetric,
-    };
+    let params = skew_symmetric(rho, nu);
     convergence::<2>(
         "Taylor-Green 2D",
         &[16, 32, 64],
@@ -168,11 +173,7 @@ fn navier_stokes_abc_flow_3d_converges_at_second_order() {
         nu,
         rho,
     };
-    let params = FluidParams {
-        rho,
-        mu: nu * rho,
-        advection: Advection::SkewSymmetric,
-    };
+    let params = skew_symmetric(rho, nu);
     convergence::<3>(
         "ABC flow 3D",
         &[8, 16, 32],
@@ -199,11 +200,7 @@ fn translating_taylor_green_keeps_second_order_with_variable_steps() {
         rho,
         carrier: [1.0, 0.5],
     };
-    let params = FluidParams {
-        rho,
-        mu: nu * rho,
-        advection: Advection::SkewSymmetric,
-    };
+    let params = skew_symmetric(rho, nu);
     for jitter in [0.0, 0.3] {
         convergence::<2>(
             &format!("translating Taylor-Green 2D, dt jitter {jitter}"),

@@ -147,15 +147,7 @@ impl TimeFunction {
                 finite(|| "Ramp.to".into(), to)?;
                 finite(|| "Ramp.t0".into(), t0)?;
                 finite(|| "Ramp.t1".into(), t1)?;
-                if t1 > t0 {
-                    Ok(())
-                } else {
-                    Err(StructureError::InvalidValue {
-                        field: "Ramp.t1".into(),
-                        value: t1,
-                        allowed: format!("a time > t0 = {t0}"),
-                    })
-                }
+                require(t1 > t0, "Ramp.t1", t1, || format!("a time > t0 = {t0}"))
             }
             TimeFunction::Activation {
                 period,
@@ -169,15 +161,9 @@ impl TimeFunction {
                 positive(|| "Activation.duration".into(), duration)?;
                 finite(|| "Activation.rest".into(), rest)?;
                 finite(|| "Activation.active".into(), active)?;
-                if duration <= period {
-                    Ok(())
-                } else {
-                    Err(StructureError::InvalidValue {
-                        field: "Activation.duration".into(),
-                        value: duration,
-                        allowed: format!("a duration in (0, period = {period}]"),
-                    })
-                }
+                require(duration <= period, "Activation.duration", duration, || {
+                    format!("a duration in (0, period = {period}]")
+                })
             }
         }
     }
@@ -187,19 +173,29 @@ impl TimeFunction {
     pub(crate) fn validate_sign(&self, field: &str, strict: bool) -> Result<(), StructureError> {
         self.validate()?;
         let min = self.range()[0];
-        if min > 0.0 || (!strict && min == 0.0) {
-            Ok(())
-        } else {
-            Err(StructureError::InvalidValue {
-                field: format!("{field} (minimum over time)"),
-                value: min,
-                allowed: if strict {
-                    "a multiplier that stays > 0 at all times".into()
-                } else {
-                    "a multiplier that stays >= 0 at all times".into()
-                },
-            })
-        }
+        let ok = min > 0.0 || (!strict && min == 0.0);
+        require(ok, &format!("{field} (minimum over time)"), min, || {
+            let bound = if strict { "> 0" } else { ">= 0" };
+            format!("a multiplier that stays {bound} at all times")
+        })
+    }
+}
+
+/// `Ok` if `ok`, else the error that `field = value` is outside what `allowed` describes.
+fn require(
+    ok: bool,
+    field: &str,
+    value: f64,
+    allowed: impl FnOnce() -> String,
+) -> Result<(), StructureError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(StructureError::InvalidValue {
+            field: field.into(),
+            value,
+            allowed: allowed(),
+        })
     }
 }
 

@@ -2,11 +2,14 @@
 
 mod common;
 
-use common::{Rng, force, net_force, net_torque, noisy_loop, scattered, to3, total_magnitude};
+use common::{
+    force, net_force, net_torque, noisy_loop, point, scattered, seeded, to3, total_magnitude,
+};
 use ib_structure::{
     BeamTarget, Beams, ForceModel, Link, RestLength, SpringLaw, Springs, TargetMotion, Tether,
     Tethers, TimeFunction, Topology, builders,
 };
+use rand::RngExt;
 
 /// Round-off tolerance relative to the sum of force (or torque) magnitudes.
 const EPS: f64 = 1e-13;
@@ -42,7 +45,7 @@ macro_rules! conservation_tests {
 
             #[test]
             fn springs_are_internal() {
-                let mut rng = Rng::new(100 + D as u64);
+                let mut rng = seeded(100 + D as u64);
                 let x = scattered::<D>(&mut rng, 15);
                 // Rest lengths 0.5 to 1.5 times the current lengths (moderate strain).
                 let links: Vec<Link> = (0..40)
@@ -56,8 +59,8 @@ macro_rules! conservation_tests {
                         Link {
                             a,
                             b,
-                            stiffness: rng.uniform(0.5, 3.0),
-                            rest_length: l * rng.uniform(0.5, 1.5),
+                            stiffness: rng.random_range(0.5..3.0),
+                            rest_length: l * rng.random_range(0.5..1.5),
                         }
                     })
                     .collect();
@@ -77,7 +80,7 @@ macro_rules! conservation_tests {
 
             #[test]
             fn straight_beams_are_internal() {
-                let mut rng = Rng::new(200 + D as u64);
+                let mut rng = seeded(200 + D as u64);
                 let x = noisy_loop::<D>(&mut rng, 25, 0.1);
                 for closed in [true, false] {
                     let b = Beams::along_curve(25, closed, 2.0, &[], BeamTarget::Straight).unwrap();
@@ -89,7 +92,7 @@ macro_rules! conservation_tests {
             /// rotating the rest shape makes it nonzero.
             #[test]
             fn targeted_beams_sum_to_zero_but_exert_torque() {
-                let mut rng = Rng::new(300 + D as u64);
+                let mut rng = seeded(300 + D as u64);
                 let x0 = noisy_loop::<D>(&mut rng, 25, 0.02);
                 let kb = 2.0;
                 let b = Beams::along_curve(25, true, kb, &x0, BeamTarget::Initial).unwrap();
@@ -136,7 +139,7 @@ macro_rules! conservation_tests {
 
             #[test]
             fn springs_on_builder_shapes_are_internal() {
-                let mut rng = Rng::new(400 + D as u64);
+                let mut rng = seeded(400 + D as u64);
                 let shape = builders::lattice::<D>([0.0; D], [0.3; D], [3; D]).unwrap();
                 let s = Springs::along_edges(
                     &shape.edges(),
@@ -148,24 +151,24 @@ macro_rules! conservation_tests {
                 let x: Vec<[f64; D]> = shape
                     .points
                     .iter()
-                    .map(|p| std::array::from_fn(|d| p[d] + 0.05 * rng.uniform(-1.0, 1.0)))
+                    .map(|p| std::array::from_fn(|d| p[d] + 0.05 * rng.random_range(-1.0..1.0)))
                     .collect();
                 assert_conserves(&s, &x, 0.0);
             }
 
             #[test]
             fn tether_force_is_minus_k_times_offset() {
-                let mut rng = Rng::new(500 + D as u64);
+                let mut rng = seeded(500 + D as u64);
                 let x = scattered::<D>(&mut rng, 6);
                 let tethers: Vec<Tether<D>> = (0..6)
                     .map(|i| Tether {
                         index: i,
-                        target: rng.point::<D>(-1.0, 1.0),
+                        target: point::<D>(&mut rng, -1.0, 1.0),
                         stiffness: 0.5 + i as f64,
                     })
                     .collect();
-                let v = rng.point::<D>(-1.0, 1.0);
-                let amp = rng.point::<D>(-1.0, 1.0);
+                let v = point::<D>(&mut rng, -1.0, 1.0);
+                let amp = point::<D>(&mut rng, -1.0, 1.0);
                 let (period, phase, t) = (0.7, 0.2, 1.3);
                 let cases: [(TargetMotion<D>, [f64; D]); 3] = [
                     (TargetMotion::Fixed, [0.0; D]),
@@ -200,7 +203,7 @@ macro_rules! conservation_tests {
 
             #[test]
             fn forces_accumulate() {
-                let mut rng = Rng::new(600 + D as u64);
+                let mut rng = seeded(600 + D as u64);
                 let x = noisy_loop::<D>(&mut rng, 12, 0.1);
                 let s = Springs::along_edges(
                     &Topology::ClosedCurve.edges(12),

@@ -2,11 +2,12 @@
 
 mod common;
 
-use common::{Rng, gradient_error, noisy_loop, scattered};
+use common::{Rng, gradient_error, noisy_loop, point, scattered, seeded};
 use ib_structure::{
     BeamTarget, Beams, Bend, ForceModel, Link, RestLength, SpringLaw, Springs, Structure,
     TargetMotion, Tether, Tethers, TimeFunction, Topology,
 };
+use rand::RngExt;
 
 /// Relative tolerance of the central-difference check (step 1e-6 times the configuration size:
 /// truncation ~1e-12, round-off ~1e-10 relative).
@@ -25,10 +26,10 @@ fn random_links<const D: usize>(
 ) -> Vec<Link> {
     (0..m)
         .map(|_| {
-            let a = rng.index(x.len());
-            let mut b = rng.index(x.len());
+            let a = rng.random_range(0..x.len());
+            let mut b = rng.random_range(0..x.len());
             while b == a {
-                b = rng.index(x.len());
+                b = rng.random_range(0..x.len());
             }
             let l = (0..D)
                 .map(|d| (x[b][d] - x[a][d]).powi(2))
@@ -37,11 +38,11 @@ fn random_links<const D: usize>(
             Link {
                 a,
                 b,
-                stiffness: rng.uniform(0.5, 2.0),
+                stiffness: rng.random_range(0.5..2.0),
                 rest_length: if zero_rest {
                     0.0
                 } else {
-                    l * rng.uniform(0.5, 1.5)
+                    l * rng.random_range(0.5..1.5)
                 },
             }
         })
@@ -133,7 +134,7 @@ macro_rules! gradient_tests {
             /// stiffness scale is evaluated at the wrong time.
             #[test]
             fn check_detects_wrong_forces() {
-                let mut rng = Rng::new(10 + D as u64);
+                let mut rng = seeded(10 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let s = Springs::new(random_links(&mut rng, &x, 30, false), SpringLaw::Linear)
                     .unwrap();
@@ -146,7 +147,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn linear_springs_zero_rest() {
-                let mut rng = Rng::new(11 + D as u64);
+                let mut rng = seeded(11 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let s = Springs::new(random_links(&mut rng, &x, 30, true), SpringLaw::Linear)
                     .unwrap();
@@ -155,7 +156,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn linear_springs_with_rest_length() {
-                let mut rng = Rng::new(12 + D as u64);
+                let mut rng = seeded(12 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let s = Springs::new(random_links(&mut rng, &x, 30, false), SpringLaw::Linear)
                     .unwrap();
@@ -164,7 +165,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn exponential_springs() {
-                let mut rng = Rng::new(13 + D as u64);
+                let mut rng = seeded(13 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let s = Springs::new(
                     random_links(&mut rng, &x, 30, false),
@@ -176,7 +177,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn time_dependent_springs_both_laws() {
-                let mut rng = Rng::new(14 + D as u64);
+                let mut rng = seeded(14 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let links = random_links(&mut rng, &x, 30, false);
                 for law in [SpringLaw::Linear, SpringLaw::Exponential { a: 2.0 }] {
@@ -195,7 +196,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn ramped_springs_along_closed_curve() {
-                let mut rng = Rng::new(15 + D as u64);
+                let mut rng = seeded(15 + D as u64);
                 let x0 = noisy_loop::<D>(&mut rng, 16, 0.0);
                 let edges = Topology::ClosedCurve.edges(x0.len());
                 let s = Springs::along_edges(&edges, &x0, 3.0, RestLength::Initial)
@@ -213,7 +214,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn beams_straight_closed_and_open() {
-                let mut rng = Rng::new(16 + D as u64);
+                let mut rng = seeded(16 + D as u64);
                 let x = noisy_loop::<D>(&mut rng, 10, 0.1);
                 for closed in [true, false] {
                     let b = Beams::along_curve(x.len(), closed, 0.7, &[], BeamTarget::Straight)
@@ -224,7 +225,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn beams_with_targets() {
-                let mut rng = Rng::new(17 + D as u64);
+                let mut rng = seeded(17 + D as u64);
                 let x0 = noisy_loop::<D>(&mut rng, 10, 0.1);
                 let b = Beams::along_curve(x0.len(), false, 0.7, &x0, BeamTarget::Initial)
                     .unwrap();
@@ -235,10 +236,10 @@ macro_rules! gradient_tests {
                 let bends = (0..15)
                     .map(|_| {
                         let mut idx = [0; 3];
-                        idx[0] = rng.index(9);
+                        idx[0] = rng.random_range(0..9);
                         loop {
-                            idx[1] = rng.index(9);
-                            idx[2] = rng.index(9);
+                            idx[1] = rng.random_range(0..9);
+                            idx[2] = rng.random_range(0..9);
                             if idx[1] != idx[0] && idx[2] != idx[0] && idx[2] != idx[1] {
                                 break;
                             }
@@ -247,8 +248,8 @@ macro_rules! gradient_tests {
                             a: idx[0],
                             b: idx[1],
                             c: idx[2],
-                            stiffness: rng.uniform(0.5, 2.0),
-                            target: rng.point::<D>(-0.3, 0.3),
+                            stiffness: rng.random_range(0.5..2.0),
+                            target: point::<D>(&mut rng, -0.3, 0.3),
                         }
                     })
                     .collect();
@@ -257,22 +258,22 @@ macro_rules! gradient_tests {
 
             #[test]
             fn tethers_all_motions() {
-                let mut rng = Rng::new(18 + D as u64);
+                let mut rng = seeded(18 + D as u64);
                 let x = scattered::<D>(&mut rng, 8);
                 let tethers: Vec<Tether<D>> = (0..6)
                     .map(|i| Tether {
                         index: (3 * i) % 8,
-                        target: rng.point::<D>(-1.0, 1.0),
-                        stiffness: rng.uniform(0.5, 2.0),
+                        target: point::<D>(&mut rng, -1.0, 1.0),
+                        stiffness: rng.random_range(0.5..2.0),
                     })
                     .collect();
                 let motions = [
                     TargetMotion::Fixed,
                     TargetMotion::Translate {
-                        velocity: rng.point::<D>(-1.0, 1.0),
+                        velocity: point::<D>(&mut rng, -1.0, 1.0),
                     },
                     TargetMotion::Oscillate {
-                        amplitude: rng.point::<D>(-0.5, 0.5),
+                        amplitude: point::<D>(&mut rng, -0.5, 0.5),
                         period: 0.9,
                         phase: 0.4,
                     },
@@ -284,7 +285,7 @@ macro_rules! gradient_tests {
 
             #[test]
             fn whole_structure() {
-                let mut rng = Rng::new(19 + D as u64);
+                let mut rng = seeded(19 + D as u64);
                 let x0 = noisy_loop::<D>(&mut rng, 20, 0.0);
                 let edges = Topology::ClosedCurve.edges(x0.len());
                 let springs = Springs::along_edges(&edges, &x0, 2.0, RestLength::Initial)
@@ -314,7 +315,6 @@ macro_rules! gradient_tests {
 
             mod property {
                 use super::*;
-                use crate::common::Rng;
                 use proptest::prelude::*;
 
                 proptest! {
@@ -322,7 +322,7 @@ macro_rules! gradient_tests {
 
                     #[test]
                     fn springs_and_beams(seed in any::<u64>(), a in 0.1f64..5.0, t in 0.0f64..3.0) {
-                        let mut rng = Rng::new(seed);
+                        let mut rng = seeded(seed);
                         let x = scattered::<D>(&mut rng, 7);
                         let links = random_links(&mut rng, &x, 12, false);
                         let s = Springs::new(links, SpringLaw::Exponential { a })

@@ -4,7 +4,7 @@ mod common;
 
 use std::f64::consts::PI;
 
-use common::{Rng, force, noisy_loop};
+use common::{force, noisy_loop, point, seeded};
 use ib_structure::{
     BeamTarget, Beams, ForceModel, RestLength, Springs, Structure, TargetMotion, Tethers, Topology,
     builders, extents,
@@ -57,7 +57,7 @@ fn laplace_law_on_regular_polygons() {
 /// kappa (X_{k+1} - 2 X_k + X_{k-1}) / ds on any closed curve.
 #[test]
 fn zero_rest_springs_are_a_discrete_laplacian() {
-    let mut rng = Rng::new(7);
+    let mut rng = seeded(7);
     let x = noisy_loop::<2>(&mut rng, 40, 0.05);
     let (kappa, ds) = (1.3, 0.02);
     let edges = Topology::ClosedCurve.edges(40);
@@ -118,7 +118,7 @@ fn no_enclosed_measure_for_open_shapes() {
     let s = Structure::from_shape("t", tube, vec![]).unwrap();
     assert_eq!(s.enclosed_measure(s.points()), None);
     // A closed curve in 3D encloses no volume.
-    let mut rng = Rng::new(3);
+    let mut rng = seeded(3);
     let x = noisy_loop::<3>(&mut rng, 10, 0.0);
     let s = Structure::new("l", x, Topology::ClosedCurve, vec![]).unwrap();
     assert_eq!(s.enclosed_measure(s.points()), None);
@@ -310,8 +310,8 @@ fn segment_points() {
 fn hessian_max_eig<const D: usize>(model: &dyn ForceModel<D>, x: &[[f64; D]]) -> f64 {
     let n = x.len();
     let f0 = force(model, x, 0.0);
-    let mut rng = Rng::new(99);
-    let mut v: Vec<[f64; D]> = (0..n).map(|_| rng.point::<D>(-1.0, 1.0)).collect();
+    let mut rng = seeded(99);
+    let mut v: Vec<[f64; D]> = (0..n).map(|_| point::<D>(&mut rng, -1.0, 1.0)).collect();
     let mut lambda = 0.0;
     let eps = 1e-7;
     for _ in 0..3000 {
@@ -361,7 +361,7 @@ fn stiffness_bounds_are_tight_on_rings() {
 /// bound holds: the largest Hessian eigenvalue does not exceed it.
 #[test]
 fn stiffness_bound_bounds_the_hessian() {
-    let mut rng = Rng::new(5);
+    let mut rng = seeded(5);
     let x0 = noisy_loop::<3>(&mut rng, 24, 0.0);
     let edges = Topology::ClosedCurve.edges(24);
     let s = Springs::along_edges(&edges, &x0, 2.0, RestLength::Initial).unwrap();

@@ -6,6 +6,7 @@ use ib_delta::KernelKind;
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location, multi_index};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
+use rand::{RngExt, SeedableRng};
 
 /// The test grids: uneven cell counts, an offset origin, every kernel fits.
 pub fn grid<const D: usize>() -> Grid<D> {
@@ -71,52 +72,32 @@ pub fn config(cases: u32) -> ProptestConfig {
     }
 }
 
-/// SplitMix64: a tiny deterministic generator for field values.
-pub struct Rng(u64);
+/// The tests' seeded generator: portable, so a fixed seed gives the same data everywhere.
+pub type Rng = rand::rngs::Xoshiro256PlusPlus;
 
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [-1, 1).
-    pub fn symmetric(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
-    }
-
-    pub fn fill(&mut self, data: &mut [f64]) {
-        for v in data {
-            *v = self.symmetric();
-        }
-    }
+/// Fills `x` with values uniform in `[-1, 1)`.
+pub fn fill(rng: &mut Rng, x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = rng.random_range(-1.0..1.0));
 }
 
 pub fn random_face_vector<const D: usize>(grid: &Grid<D>, seed: u64) -> FaceVector<D> {
-    let mut rng = Rng::new(seed);
+    let mut rng = Rng::seed_from_u64(seed);
     let mut u = FaceVector::zeros(grid);
-    for c in u.components_mut() {
-        rng.fill(c.as_mut_slice());
-    }
+    u.components_mut()
+        .iter_mut()
+        .for_each(|c| fill(&mut rng, c.as_mut_slice()));
     u
 }
 
 pub fn random_cell<const D: usize>(grid: &Grid<D>, seed: u64) -> CellField<D> {
     let mut c = CellField::zeros(grid);
-    Rng::new(seed).fill(c.as_mut_slice());
+    fill(&mut Rng::seed_from_u64(seed), c.as_mut_slice());
     c
 }
 
 pub fn random_face<const D: usize>(grid: &Grid<D>, axis: usize, seed: u64) -> FaceField<D> {
     let mut c = FaceField::zeros(grid, axis);
-    Rng::new(seed).fill(c.as_mut_slice());
+    fill(&mut Rng::seed_from_u64(seed), c.as_mut_slice());
     c
 }
 

@@ -3,45 +3,33 @@
 #![allow(dead_code)]
 
 use ib_grid::{CellField, FaceVector, Grid, linear_index, multi_index};
+use rand::{RngExt, SeedableRng};
 use std::f64::consts::PI;
 
-/// SplitMix64: small, seeded, good enough for test data.
-pub struct Rng(u64);
+/// The tests' seeded generator: portable, so a fixed seed gives the same data everywhere.
+pub type Rng = rand::rngs::Xoshiro256PlusPlus;
 
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
+/// The generator with the fixed `seed`.
+pub fn seeded(seed: u64) -> Rng {
+    Rng::seed_from_u64(seed)
+}
 
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [-1, 1).
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-
-    pub fn fill(&mut self, x: &mut [f64]) {
-        x.iter_mut().for_each(|v| *v = self.uniform());
-    }
+/// Fills `x` with values uniform in `[-1, 1)`.
+pub fn fill(rng: &mut Rng, x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = rng.random_range(-1.0..1.0));
 }
 
 pub fn random_cell<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> CellField<D> {
     let mut c = CellField::zeros(g);
-    rng.fill(c.as_mut_slice());
+    fill(rng, c.as_mut_slice());
     c
 }
 
 pub fn random_vector<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVector<D> {
     let mut u = FaceVector::zeros(g);
-    for c in u.components_mut() {
-        rng.fill(c.as_mut_slice());
-    }
+    u.components_mut()
+        .iter_mut()
+        .for_each(|c| fill(rng, c.as_mut_slice()));
     u
 }
 
@@ -59,7 +47,7 @@ pub fn discrete_curl_field<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVe
     let comps = if D == 2 { vec![2] } else { vec![0, 1, 2] };
     let mut a: Vec<Vec<f64>> = vec![vec![0.0; g.cell_count()]; 3];
     for &c in &comps {
-        rng.fill(&mut a[c]);
+        fill(rng, &mut a[c]);
     }
     let at = |c: usize, idx: [usize; D], shift_axis: usize| -> f64 {
         if c >= 3 || (D == 2 && c != 2) {

@@ -2,43 +2,25 @@
 #![allow(dead_code)]
 
 use ib_structure::ForceModel;
+use rand::{RngExt, SeedableRng};
 
-/// SplitMix64: a small, fixed-seed, reproducible generator.
-pub struct Rng(u64);
+/// The tests' seeded generator: portable, so a fixed seed gives the same data everywhere.
+pub type Rng = rand::rngs::Xoshiro256PlusPlus;
 
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
+/// The generator with the fixed `seed`.
+pub fn seeded(seed: u64) -> Rng {
+    Rng::seed_from_u64(seed)
+}
 
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-
-    /// Uniform in `0..n`.
-    pub fn index(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    pub fn point<const D: usize>(&mut self, lo: f64, hi: f64) -> [f64; D] {
-        std::array::from_fn(|_| self.uniform(lo, hi))
-    }
+/// A point uniform in the cube `[lo, hi)^D`.
+pub fn point<const D: usize>(rng: &mut Rng, lo: f64, hi: f64) -> [f64; D] {
+    std::array::from_fn(|_| rng.random_range(lo..hi))
 }
 
 /// `n` points uniformly scattered in the cube `[-1, 1]^D`.
 pub fn scattered<const D: usize>(rng: &mut Rng, n: usize) -> Vec<[f64; D]> {
     (0..n)
-        .map(|_| rng.point::<D>(-1.0, 1.0))
+        .map(|_| point::<D>(rng, -1.0, 1.0))
         .collect::<Vec<_>>()
 }
 
@@ -53,7 +35,7 @@ pub fn noisy_loop<const D: usize>(rng: &mut Rng, n: usize, noise: f64) -> Vec<[f
                     1 => 0.4 * th.sin(),
                     _ => 0.2 * (2.0 * th).sin(),
                 };
-                base + noise * rng.uniform(-1.0, 1.0)
+                base + noise * rng.random_range(-1.0..1.0)
             })
         })
         .collect()
