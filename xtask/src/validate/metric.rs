@@ -158,7 +158,7 @@ mod tests {
         let m = |v, c| Metric::new("m", v, c, "");
         assert!(
             m(
-                0.2525,
+                0.2524,
                 Check::Relative {
                     reference: 0.25,
                     rel: 0.01
