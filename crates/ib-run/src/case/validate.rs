@@ -209,6 +209,17 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                 ))
             }
         };
+        // The extreme points of an axis-aligned ellipse or ellipsoid must lie in the domain.
+        let check_extremes = |center: &[f64], radii: &[f64]| -> Result<(), Problem> {
+            for a in 0..center.len() {
+                for sgn in [-1.0, 1.0] {
+                    let mut x = center.to_vec();
+                    x[a] += sgn * radii[a];
+                    check_inside("shape", "shape", &x)?;
+                }
+            }
+            Ok(())
+        };
         match &s.shape {
             ShapeSpec::Ellipse {
                 center, semi_axes, ..
@@ -223,24 +234,12 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                         format!("value {semi_axes:?} is not allowed: semi-axes must be positive"),
                     ));
                 }
-                for a in 0..2 {
-                    for sgn in [-1.0, 1.0] {
-                        let mut x = center.clone();
-                        x[a] += sgn * semi_axes[a];
-                        check_inside("shape", "shape", &x)?;
-                    }
-                }
+                check_extremes(center, semi_axes)?;
             }
             ShapeSpec::Circle { center, radius, .. } => {
                 need_dim(2, "Circle")?;
                 check_vec("shape.center", "center", center)?;
-                for a in 0..2 {
-                    for sgn in [-1.0, 1.0] {
-                        let mut x = center.clone();
-                        x[a] += sgn * radius.get();
-                        check_inside("shape", "shape", &x)?;
-                    }
-                }
+                check_extremes(center, &[radius.get(); 2])?;
             }
             ShapeSpec::Segment { start, end, points } => {
                 check_vec("shape.start", "start", start)?;
@@ -266,24 +265,12 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                         format!("value {radii:?} is not allowed: radii must be positive"),
                     ));
                 }
-                for a in 0..3 {
-                    for sgn in [-1.0, 1.0] {
-                        let mut x = center.clone();
-                        x[a] += sgn * radii[a];
-                        check_inside("shape", "shape", &x)?;
-                    }
-                }
+                check_extremes(center, radii)?;
             }
             ShapeSpec::Sphere { center, radius, .. } => {
                 need_dim(3, "Sphere")?;
                 check_vec("shape.center", "center", center)?;
-                for a in 0..3 {
-                    for sgn in [-1.0, 1.0] {
-                        let mut x = center.clone();
-                        x[a] += sgn * radius.get();
-                        check_inside("shape", "shape", &x)?;
-                    }
-                }
+                check_extremes(center, &[radius.get(); 3])?;
             }
             ShapeSpec::Points(points) => {
                 for (k, x) in points.iter().enumerate() {

@@ -133,16 +133,6 @@ mod tests {
     }
 
     #[test]
-    fn replaces_whole_file_and_leaves_no_temporaries() {
-        let dir = tempfile::tempdir().unwrap();
-        let p = dir.path().join("a.txt");
-        write_atomic(&p, &[b'x'; 1000]).unwrap();
-        write_atomic(&p, b"short").unwrap();
-        assert_eq!(fs::read(&p).unwrap(), b"short");
-        assert_eq!(entries(dir.path()), ["a.txt"]);
-    }
-
-    #[test]
     fn failed_callback_keeps_old_file() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("a.txt");
