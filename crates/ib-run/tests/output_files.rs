@@ -461,3 +461,24 @@ fn csv_new_writes_nothing_until_flush() {
     assert_eq!(fs::read_to_string(&path).unwrap(), "step,t\n3,0.25\n");
     assert_eq!(csv.rows().collect::<Vec<_>>(), [[3.0, 0.25]]);
 }
+
+#[test]
+fn a_failed_atomic_write_keeps_the_old_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("a.txt");
+    write_atomic(&p, b"old").unwrap();
+    let err = write_atomic_with(&p, |w| {
+        w.write_all(b"partial new contents")?;
+        Err(std::io::Error::other("boom"))
+    })
+    .unwrap_err();
+    assert_eq!(err.to_string(), "boom");
+    assert_eq!(fs::read(&p).unwrap(), b"old");
+    assert_eq!(dir_entries(dir.path()), ["a.txt"]);
+}
+
+#[test]
+fn an_atomic_write_to_a_path_without_file_name_is_refused() {
+    let err = write_atomic(Path::new("/"), b"x").unwrap_err();
+    assert_eq!(err.kind(), std::io::ErrorKind::InvalidInput);
+}

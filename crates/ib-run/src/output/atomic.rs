@@ -118,38 +118,3 @@ fn sync_dir(dir: &Path) {
 /// Directories cannot be opened as files on this platform; the rename is still atomic.
 #[cfg(not(unix))]
 fn sync_dir(_dir: &Path) {}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn entries(dir: &Path) -> Vec<String> {
-        let mut v: Vec<String> = fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        v.sort();
-        v
-    }
-
-    #[test]
-    fn failed_callback_keeps_old_file() {
-        let dir = tempfile::tempdir().unwrap();
-        let p = dir.path().join("a.txt");
-        write_atomic(&p, b"old").unwrap();
-        let err = write_atomic_with(&p, |w| {
-            w.write_all(b"partial new contents")?;
-            Err(io::Error::other("boom"))
-        })
-        .unwrap_err();
-        assert_eq!(err.to_string(), "boom");
-        assert_eq!(fs::read(&p).unwrap(), b"old");
-        assert_eq!(entries(dir.path()), ["a.txt"]);
-    }
-
-    #[test]
-    fn path_without_file_name_is_rejected() {
-        let err = write_atomic(Path::new("/"), b"x").unwrap_err();
-        assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
-    }
-}
