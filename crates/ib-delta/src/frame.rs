@@ -1,15 +1,15 @@
 //! What the point loops need to know about the grid, gathered once per call.
 
+use crate::clearance::Geometry;
 use crate::kernel::Kernel;
 use crate::stencil::AxisStencil;
-use crate::support::assert_boundaries_supported;
 use ib_grid::{Grid, Location};
 
 /// Grid geometry for quantities at one [`Location`].
 #[derive(Clone, Debug)]
 pub(crate) struct ScalarFrame<const D: usize> {
-    origin: [f64; D],
-    inv_h: f64,
+    /// Origin, spacing and boundary kinds (the clearance test).
+    pub geo: Geometry<D>,
     /// `grid.stagger(loc)`.
     shift: [f64; D],
     /// Array shape of `loc`.
@@ -20,26 +20,25 @@ impl<const D: usize> ScalarFrame<D> {
     /// The frame of `loc` on `grid`.
     ///
     /// # Panics
-    /// If an axis of `grid` is not periodic.
+    /// If an axis of `grid` has a boundary kind this crate does not know.
     #[track_caller]
     pub fn new(grid: &Grid<D>, loc: Location) -> Self {
-        assert_boundaries_supported(grid);
         Self {
-            origin: grid.origin(),
-            inv_h: 1.0 / grid.h(),
+            geo: Geometry::for_spreading(grid),
             shift: grid.stagger(loc),
             shape: grid.shape(loc),
         }
     }
 
     /// The stencil of the point `x`, at the coordinates of `Grid::grid_coordinate` (up to
-    /// rounding: the division by `h` is a multiplication by `1/h`).
+    /// rounding: the division by `h` is a multiplication by `1/h`). On a bounded axis the
+    /// point must have passed [`Geometry::assert_clear`].
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> [AxisStencil<W>; D] {
         let mut st = [AxisStencil::EMPTY; D];
         for e in 0..D {
-            let c = (x[e] - self.origin[e]) * self.inv_h - self.shift[e];
-            st[e] = AxisStencil::periodic::<K>(c, self.shape[e]);
+            let g = self.geo.coordinate(x, e);
+            st[e] = AxisStencil::new::<K>(g - self.shift[e], self.shape[e]);
         }
         st
     }
@@ -52,8 +51,8 @@ impl<const D: usize> ScalarFrame<D> {
 /// components.
 #[derive(Clone, Debug)]
 pub(crate) struct VectorFrame<const D: usize> {
-    origin: [f64; D],
-    inv_h: f64,
+    /// Origin, spacing and boundary kinds (the clearance test).
+    pub geo: Geometry<D>,
     /// `grid.stagger(Face(e))[e]`.
     normal_shift: [f64; D],
     /// `grid.stagger(Face(d))[e]` for `d != e` (the cell-centre stagger).
@@ -96,10 +95,10 @@ impl<const D: usize> VectorFrame<D> {
     /// The frame of the face vectors of `grid`.
     ///
     /// # Panics
-    /// If an axis of `grid` is not periodic.
+    /// If an axis of `grid` has a boundary kind this crate does not know.
     #[track_caller]
     pub fn new(grid: &Grid<D>) -> Self {
-        assert_boundaries_supported(grid);
+        let geo = Geometry::for_spreading(grid);
         let shapes: [[usize; D]; D] = std::array::from_fn(|d| grid.face_shape(d));
         let staggers: [[f64; D]; D] = std::array::from_fn(|d| grid.stagger(Location::Face(d)));
         let tangential_shift = std::array::from_fn(|e| staggers[(e + 1) % D][e]);
@@ -113,8 +112,7 @@ impl<const D: usize> VectorFrame<D> {
             }
         }
         Self {
-            origin: grid.origin(),
-            inv_h: 1.0 / grid.h(),
+            geo,
             normal_shift: std::array::from_fn(|e| staggers[e][e]),
             tangential_shift,
             normal_n: std::array::from_fn(|e| shapes[e][e]),
@@ -124,7 +122,8 @@ impl<const D: usize> VectorFrame<D> {
     }
 
     /// The stencils of the point `x`, at the coordinates of `Grid::grid_coordinate` (up to
-    /// rounding: the division by `h` is a multiplication by `1/h`).
+    /// rounding: the division by `h` is a multiplication by `1/h`). On a bounded axis the
+    /// point must have passed [`Geometry::assert_clear`].
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> VectorStencil<W, D> {
         let mut st = VectorStencil {
@@ -132,10 +131,10 @@ impl<const D: usize> VectorFrame<D> {
             tangential: [AxisStencil::EMPTY; D],
         };
         for e in 0..D {
-            let g = (x[e] - self.origin[e]) * self.inv_h;
-            st.normal[e] = AxisStencil::periodic::<K>(g - self.normal_shift[e], self.normal_n[e]);
+            let g = self.geo.coordinate(x, e);
+            st.normal[e] = AxisStencil::new::<K>(g - self.normal_shift[e], self.normal_n[e]);
             st.tangential[e] =
-                AxisStencil::periodic::<K>(g - self.tangential_shift[e], self.tangential_n[e]);
+                AxisStencil::new::<K>(g - self.tangential_shift[e], self.tangential_n[e]);
         }
         st
     }

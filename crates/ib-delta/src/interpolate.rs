@@ -15,7 +15,10 @@ use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
 ///
 /// # Panics
 /// If `x` and `out` differ in length, if `u` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet (see [`crate::check_support`]).
+/// `grid` has a boundary kind this crate does not know (see [`crate::check_support`]), or if a
+/// point breaks the clearance rule along a bounded axis (closer than `W h / 2` to a wall,
+/// outside the domain or non-finite there; [`crate::check_clearance`] reports such points as
+/// an error and must be called first). Along periodic axes every position is accepted.
 #[track_caller]
 pub fn interpolate_vector<const D: usize>(
     kernel: KernelKind,
@@ -46,6 +49,7 @@ pub fn interpolate_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
         out.len()
     );
     let frame = VectorFrame::new(grid);
+    frame.geo.assert_clear::<W>(K::NAME, x);
     for d in 0..D {
         assert_eq!(
             u.component(d).shape(),
@@ -98,7 +102,8 @@ fn gather_component<const W: usize, const D: usize>(
 ///
 /// # Panics
 /// If `x` and `out` differ in length, if `c` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet.
+/// `grid` has a boundary kind this crate does not know, or if a point breaks the clearance
+/// rule along a bounded axis (see [`crate::check_clearance`]).
 #[track_caller]
 pub fn interpolate_cell<const D: usize>(
     kernel: KernelKind,
@@ -130,7 +135,8 @@ pub fn interpolate_cell_with<K: Kernel<W>, const W: usize, const D: usize>(
 ///
 /// # Panics
 /// If `x` and `out` differ in length, if `u` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet.
+/// `grid` has a boundary kind this crate does not know, or if a point breaks the clearance
+/// rule along a bounded axis (see [`crate::check_clearance`]).
 #[track_caller]
 pub fn interpolate_face<const D: usize>(
     kernel: KernelKind,
@@ -173,6 +179,7 @@ fn interpolate_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         out.len()
     );
     let frame = ScalarFrame::new(grid, loc);
+    frame.geo.assert_clear::<W>(K::NAME, x);
     assert_eq!(
         shape, frame.shape,
         "interpolate: the {loc:?} field is not shaped for this grid"

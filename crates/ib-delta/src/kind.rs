@@ -70,6 +70,13 @@ impl KernelKind {
         }
     }
 
+    /// The clearance, in grid cells, that a point must keep from each boundary of a bounded
+    /// axis: half the width, `W/2` (1.5 for IB3, 2 for IB4, 3 for IB6, `N/2` for the
+    /// B-spline of order `N`, 2 for the cosine kernel). See [`crate::check_clearance`].
+    pub const fn clearance(self) -> f64 {
+        0.5 * self.width() as f64
+    }
+
     /// The one-dimensional kernel `phi(r)`, `r` in grid units.
     pub fn phi(self, r: f64) -> f64 {
         match self {

@@ -11,7 +11,8 @@
 //!   ([`interpolate_vector`], [`interpolate_cell`], [`interpolate_face`]), dispatching on
 //!   [`KernelKind`] to loops monomorphized per kernel (also callable directly as
 //!   [`spread_vector_with`] and friends).
-//! - [`check_support`]: refuses grids narrower than the kernel.
+//! - [`check_support`]: refuses grids narrower than the kernel; [`check_clearance`]: refuses
+//!   points too close to a wall (or non-finite), the clearance rule below.
 //!
 //! ## Conventions
 //!
@@ -49,11 +50,36 @@
 //! vanishing first moment (all but [`Cosine4`]) also conserve the first moment
 //! `sum_x x (S F) h^D = sum_k X_k F_k`, hence torque.
 //!
-//! **Periodic wrap.** Along a periodic axis of `n` cells the support indices are taken modulo
-//! `n`; points may lie anywhere, also outside `[origin, origin + n h)`, and a point and its
-//! periodic images spread identically. Other boundary kinds are refused (panics in the
-//! spread/interpolate calls, [`DeltaError::UnsupportedBoundary`] from [`check_support`]).
-//! Non-finite positions give NaN values, not a panic.
+//! **Periodic axes wrap.** Along a periodic axis of `n` cells the support indices are taken
+//! modulo `n`; points may lie anywhere, also outside `[origin, origin + n h)`, and a point and
+//! its periodic images spread identically. Non-finite positions give NaN values there, not a
+//! panic.
+//!
+//! **Bounded axes: the clearance rule.** Along a bounded axis (`ib_grid::Boundary::Bounded`,
+//! `n` cells, the normal velocity component on the `n + 1` faces `0..=n` with `0` and `n` on
+//! the walls) nothing wraps and nothing is mirrored. Instead every Lagrangian point must keep
+//! the **clearance** `W h / 2` from both walls, `W` the kernel width
+//! ([`KernelKind::clearance`] cells: IB3 1.5, IB4 2, IB6 3, `BSpline<N>` `N/2`, cosine 2):
+//!
+//! ```text
+//!   wall                                                           wall
+//!    |<-- W h/2 -->|<------------ allowed X (limits included) ------>|<-- W h/2 -->|
+//!  face 0                                                                       face n
+//! ```
+//!
+//! Then the support of every location (cells, every face component) lies inside the array,
+//! touches no ghost value and reaches a wall face only with weight zero at the exact limit
+//! (the derivation is in the source of the stencil module), so the sums above are plain sums
+//! over the interior: spreading stays the exact adjoint of interpolation, and the force and
+//! first moment are conserved unchanged. The rule is checked in grid units, as
+//! `W/2 <= (X_e - origin_e) * (1/h) <= n_e - W/2`; a point exactly at the limit is accepted.
+//! [`check_clearance`] reports the first point that breaks it
+//! ([`DeltaError::TooCloseToBoundary`], or [`DeltaError::NonFinitePosition`]); callers
+//! (the time stepper, each step before spreading) must check, and the spread and interpolate
+//! calls **panic** on a point that breaks the rule along a bounded axis. Mixed grids (say
+//! periodic in x, bounded in y) apply each rule along its own axes. Boundary kinds this crate
+//! does not know are refused (panics in the spread/interpolate calls,
+//! [`DeltaError::UnsupportedBoundary`] from [`check_support`] and [`check_clearance`]).
 //!
 //! **Cost.** No allocation; per point and axis, one evaluation of [`Kernel::weights`] (one
 //! square root for IB3, IB4 and IB6), and for a face vector only two weight sets per axis
@@ -92,8 +118,32 @@
 //! let power: f64 = (0..2).map(|k| forces[k][0] * ux[k][0] + forces[k][1] * ux[k][1]).sum();
 //! assert!((f.dot(&u, dv) - power).abs() < 1e-13);
 //! ```
+//!
+//! A channel, periodic in x with walls in y: points must keep `W h / 2` from the walls.
+//!
+//! ```
+//! use ib_delta::{DeltaError, KernelKind, check_clearance, check_support, spread_vector};
+//! use ib_grid::{Boundary, FaceVector, Grid, Side};
+//!
+//! let h = 1.0 / 16.0;
+//! let walls = Boundary::walls(Side::NoSlip);
+//! let grid = Grid::<2>::new([32, 16], h, [0.0, 0.0], [Boundary::Periodic, walls]).unwrap();
+//! let kernel = KernelKind::Ib4; // clearance 2 h
+//! check_support(kernel, &grid).unwrap();
+//!
+//! let x = [[1.99, 2.0 * h], [0.5, 0.5]]; // the first one exactly at the limit
+//! check_clearance(kernel, &grid, &x).unwrap();
+//! let mut f = FaceVector::zeros(&grid);
+//! spread_vector(kernel, &grid, &x, &[[1.0, 0.0], [0.0, 1.0]], &mut f);
+//! assert!((f.component(1).sum() * grid.cell_volume() - 1.0).abs() < 1e-14);
+//!
+//! let err = check_clearance(kernel, &grid, &[[0.5, 0.5], [0.5, 0.1]]).unwrap_err();
+//! assert!(matches!(err, DeltaError::TooCloseToBoundary { point: 1, axis: 1, .. }));
+//! ```
 #![forbid(unsafe_code)]
 
+mod clearance;
+mod error;
 mod frame;
 mod interpolate;
 mod kernel;
@@ -103,6 +153,8 @@ mod spread;
 mod stencil;
 mod support;
 
+pub use clearance::check_clearance;
+pub use error::DeltaError;
 pub use interpolate::{
     interpolate_cell, interpolate_cell_with, interpolate_face, interpolate_face_with,
     interpolate_vector, interpolate_vector_with,
@@ -115,4 +167,4 @@ pub use kind::KernelKind;
 pub use spread::{
     spread_cell, spread_cell_with, spread_face, spread_face_with, spread_vector, spread_vector_with,
 };
-pub use support::{DeltaError, check_support};
+pub use support::check_support;

@@ -16,7 +16,10 @@ use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
 ///
 /// # Panics
 /// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet (see [`crate::check_support`]).
+/// `grid` has a boundary kind this crate does not know (see [`crate::check_support`]), or if a
+/// point breaks the clearance rule along a bounded axis (closer than `W h / 2` to a wall,
+/// outside the domain or non-finite there; [`crate::check_clearance`] reports such points as
+/// an error and must be called first). Along periodic axes every position is accepted.
 #[track_caller]
 pub fn spread_vector<const D: usize>(
     kernel: KernelKind,
@@ -47,6 +50,7 @@ pub fn spread_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
         values.len()
     );
     let frame = VectorFrame::new(grid);
+    frame.geo.assert_clear::<W>(K::NAME, x);
     for d in 0..D {
         assert_eq!(
             f.component(d).shape(),
@@ -104,7 +108,8 @@ fn spread_component<const W: usize, const D: usize>(
 ///
 /// # Panics
 /// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet.
+/// `grid` has a boundary kind this crate does not know, or if a point breaks the clearance
+/// rule along a bounded axis (see [`crate::check_clearance`]).
 #[track_caller]
 pub fn spread_cell<const D: usize>(
     kernel: KernelKind,
@@ -138,7 +143,8 @@ pub fn spread_cell_with<K: Kernel<W>, const W: usize, const D: usize>(
 ///
 /// # Panics
 /// If `x` and `values` differ in length, if `f` is not shaped for `grid`, or if an axis of
-/// `grid` has a boundary that is not supported yet.
+/// `grid` has a boundary kind this crate does not know, or if a point breaks the clearance
+/// rule along a bounded axis (see [`crate::check_clearance`]).
 #[track_caller]
 pub fn spread_face<const D: usize>(
     kernel: KernelKind,
@@ -182,6 +188,7 @@ fn spread_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         values.len()
     );
     let frame = ScalarFrame::new(grid, loc);
+    frame.geo.assert_clear::<W>(K::NAME, x);
     assert_eq!(
         shape, frame.shape,
         "spread: the {loc:?} field is not shaped for this grid"

@@ -1,21 +1,50 @@
 //! The tensor-product stencil of one point and the scatter/gather loops over it.
 //!
-//! A point's stencil is `D` one-dimensional [`AxisStencil`]s: the first (wrapped) grid index
-//! and `W` weights per axis. The loops run over the outer `D - 1` axes and touch contiguous
-//! rows of `W` values along the last axis (C order). Stencils that cross a periodic end take
-//! a slower path that wraps every index. Everything here works on raw slices and point ranges, so a parallel driver can give
-//! each thread its own points and its own output buffer.
+//! A point's stencil is `D` one-dimensional [`AxisStencil`]s: the first grid index and `W`
+//! weights per axis. The loops run over the outer `D - 1` axes and touch contiguous rows of
+//! `W` values along the last axis (C order). Whether an axis wraps is decided once per point
+//! and axis, when its stencil is built ([`AxisStencil::new`]); stencils that cross a periodic
+//! end take a slower path that wraps every index, all others (every stencil on a bounded
+//! axis) the contiguous one. Everything here works on raw slices and point ranges, so a
+//! parallel driver can give each thread its own points and its own output buffer.
+//!
+//! ## Index range on a bounded axis
+//!
+//! Let `g = (X - origin)/h` be the point's grid coordinate from the origin and `n` the cells
+//! of the axis. The clearance rule admits `W/2 <= g <= n - W/2`. A location with stagger `s`
+//! (`0` for the faces normal to the axis, which have `n + 1` entries `0..=n`; `1/2` for cells
+//! and the other face components, `n` entries `0..n`) sees the coordinate `c = g - s`, and
+//! [`Kernel::weights`] gives the first index `i0 = floor(c - W/2) + 1`, the support
+//! `i0..=i0 + W - 1`. At the two limits, exactly:
+//!
+//! ```text
+//!   s = 0:    g = W/2      ->  i0 = 1              (index 0, the boundary face, untouched)
+//!             g = n - W/2  ->  i0 + W - 1 = n      (the boundary face, weight phi(-W/2) = 0)
+//!   s = 1/2:  g = W/2      ->  i0 = floor(-1/2) + 1 = 0
+//!             g = n - W/2  ->  i0 + W - 1 = floor(n - W - 1/2) + W = n - 1
+//! ```
+//!
+//! so the support stays in the array, touches no ghost, and reaches a boundary face only at
+//! the upper limit and with weight zero (at the lower limit the face of index 0 is at distance
+//! `W/2`, outside the open support `|r| < W/2`). Every kernel computes `i0` with monotone
+//! operations (`floor_split` of `c`, of `c + 1/2` for IB3, of `c - W/2` for the B-splines,
+//! each `c` rounded from `g - s` with `s` exact): for `g` inside the limits, `i0` lies between
+//! its values at the limits, where all the arithmetic above is exact, so the bound holds in
+//! floating point too. The stencil is then built exactly as on a periodic axis (the wrap
+//! never triggers), so periodic and bounded axes share one code path; the spreading calls
+//! test the clearance in a pass over the points before their loop, only when the grid has a
+//! bounded axis, which leaves the periodic hot loop as it was.
 
 use crate::kernel::Kernel;
 
 /// The support of one point along one axis: first index and kernel weights.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct AxisStencil<const W: usize> {
-    /// First grid index of the support, wrapped into `0..n`.
+    /// First grid index of the support, wrapped into `0..n` on a periodic axis.
     pub start: usize,
-    /// Kernel weights `phi` at `start, start + 1, ...` (modulo `n`).
+    /// Kernel weights `phi` at `start, start + 1, ...` (modulo `n` on a periodic axis).
     pub w: [f64; W],
-    /// True when the support runs past index `n - 1` and wraps to 0.
+    /// True when the support runs past index `n - 1` and wraps to 0 (periodic axes only).
     pub wraps: bool,
 }
 
@@ -27,9 +56,16 @@ impl<const W: usize> AxisStencil<W> {
         wraps: false,
     };
 
-    /// The stencil of a point at grid coordinate `coord` on a periodic axis of `n` points.
+    /// The stencil of a point at grid coordinate `coord` (relative to index 0 of its location)
+    /// on an axis whose array has `n` entries, the first index wrapped into `0..n`.
+    ///
+    /// The same code serves both boundary kinds. On a periodic axis the support may wrap. On
+    /// a bounded axis the caller has checked the clearance rule, so `0 <= i0 <= n - W` (see
+    /// the module documentation): `start = i0` and `wraps` is false, the contiguous path. (A
+    /// [`Kernel`] that broke the contract of [`Kernel::weights`] would still index in range,
+    /// through the wrapping path.)
     #[inline(always)]
-    pub fn periodic<K: Kernel<W>>(coord: f64, n: usize) -> Self {
+    pub fn new<K: Kernel<W>>(coord: f64, n: usize) -> Self {
         let (i0, w) = K::weights(coord);
         let start = if i0 >= 0 && (i0 as u64) < n as u64 {
             i0 as usize

@@ -1,50 +1,26 @@
 //! Checking that a grid can carry a kernel: enough cells per axis, supported boundaries.
 
+use crate::error::DeltaError;
 use crate::kind::KernelKind;
 use ib_grid::{Boundary, Grid};
-use thiserror::Error;
 
-/// Why a kernel cannot be used on a grid.
-#[derive(Clone, Debug, Error, PartialEq)]
-#[non_exhaustive]
-pub enum DeltaError {
-    /// A periodic axis is narrower than the kernel: a point's stencil would overlap its own
-    /// periodic image.
-    #[error(
-        "grid axis {axis} has {cells} cells, fewer than the {width}-point support of kernel {kernel}"
-    )]
-    TooFewCells {
-        /// The kernel.
-        kernel: KernelKind,
-        /// The axis.
-        axis: usize,
-        /// Cells along that axis.
-        cells: usize,
-        /// The kernel width.
-        width: usize,
-    },
-    /// The axis has a boundary kind that spreading and interpolation do not handle yet.
-    #[error("grid axis {axis} has boundary {boundary:?}, which ib-delta does not support yet")]
-    UnsupportedBoundary {
-        /// The axis.
-        axis: usize,
-        /// Its boundary.
-        boundary: Boundary,
-    },
-}
-
-/// Checks that every axis of `grid` can carry `kernel`: its boundary is supported (periodic)
-/// and it has at least `kernel.width()` cells. The first offending axis is reported.
+/// Checks that every axis of `grid` can carry `kernel`: its boundary is supported (periodic or
+/// bounded) and it has at least `kernel.width()` cells. The first offending axis is reported.
 ///
-/// Spreading and interpolation on a narrower periodic axis still compute the exact periodic
-/// sum (indices are taken modulo `n`, so a stencil may hit a cell twice), but a point then
-/// interacts with its own image; a simulation setup should refuse such a grid with this check.
+/// - On a periodic axis, fewer cells than the width would let a point's stencil overlap its
+///   own periodic image. Spreading and interpolation on such an axis still compute the exact
+///   periodic sum (indices are taken modulo `n`, so a stencil may hit a cell twice), but a
+///   point then interacts with itself; a simulation setup should refuse such a grid.
+/// - On a bounded axis of `n` cells the clearance rule (crate documentation) allows grid
+///   coordinates `W/2 <= g <= n - W/2`, a non-empty range exactly when `n >= W`.
+///
+/// This checks the grid only; [`crate::check_clearance`] checks the points.
 pub fn check_support<const D: usize>(kernel: KernelKind, grid: &Grid<D>) -> Result<(), DeltaError> {
     let n = grid.n();
+    let width = kernel.width();
     for axis in 0..D {
         match grid.boundary(axis) {
-            Boundary::Periodic => {
-                let width = kernel.width();
+            Boundary::Periodic | Boundary::Bounded { .. } => {
                 if n[axis] < width {
                     return Err(DeltaError::TooFewCells {
                         kernel,
@@ -58,19 +34,4 @@ pub fn check_support<const D: usize>(kernel: KernelKind, grid: &Grid<D>) -> Resu
         }
     }
     Ok(())
-}
-
-/// Panics unless every axis is periodic (the wildcard arm covers boundary kinds that ib-grid
-/// may add later).
-#[track_caller]
-pub(crate) fn assert_boundaries_supported<const D: usize>(grid: &Grid<D>) {
-    for axis in 0..D {
-        match grid.boundary(axis) {
-            Boundary::Periodic => {}
-            boundary => panic!(
-                "ib-delta: grid axis {axis} has boundary {boundary:?}, which spreading does not \
-                 support yet (check_support reports this as an error)"
-            ),
-        }
-    }
 }

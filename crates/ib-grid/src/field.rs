@@ -2,7 +2,8 @@
 //! normal direction, and vectors made of one face field per component.
 //!
 //! Every field owns an `ndarray` array in standard (C) layout whose shape is
-//! [`Grid::shape`] of its [`Location`]; `as_slice` gives the contiguous data for hot loops.
+//! [`Grid::shape`] of its [`Location`] (on a bounded axis `d` the faces normal to `d` number
+//! `n + 1`, boundaries included); `as_slice` gives the contiguous data for hot loops.
 
 use crate::grid::{Grid, Location, linear_index};
 use ndarray::{ArrayD, ArrayViewD, ArrayViewMutD, IxDyn};
@@ -154,7 +155,12 @@ impl<const D: usize> FaceField<D> {
         }
     }
 
-    /// A field sampled from `f(x)` at the centres of the faces normal to `axis`.
+    /// A field sampled from `f(x)` at the centres of the faces normal to `axis`, boundary faces
+    /// of a bounded axis included.
+    ///
+    /// # Panics
+    /// If `axis >= D`.
+    #[track_caller]
     pub fn from_fn(grid: &Grid<D>, axis: usize, mut f: impl FnMut([f64; D]) -> f64) -> Self {
         let mut c = Self::zeros(grid, axis);
         let loc = Location::Face(axis);
@@ -230,7 +236,9 @@ impl<const D: usize> FaceVector<D> {
         }
     }
 
-    /// Discrete inner product `sum_faces u . v h^D` with cell volume `dv`.
+    /// Plain inner product `sum_faces u . v dv`, every face weighing `dv` (the cell volume
+    /// `h^D` on a periodic grid). On a grid with bounded axes the boundary faces of the normal
+    /// components stand for half a volume: use [`crate::ops::inner_product`] there.
     pub fn dot(&self, other: &Self, dv: f64) -> f64 {
         self.comps
             .iter()

@@ -2,17 +2,102 @@
 
 use thiserror::Error;
 
-/// Boundary condition of one axis of the grid.
+/// Boundary of one axis of the grid.
 ///
-/// Only periodic axes exist today. The enum is `#[non_exhaustive]` so that walls, inflow and
-/// outflow can be added per axis without breaking callers: every operator dispatches on the
-/// boundary of the axis it differentiates along, and [`Grid::face_shape`] already asks the
-/// boundary how many faces an axis has.
+/// A periodic axis wraps around (index `n` is index `0`); a bounded axis ends at two physical
+/// boundaries, the faces of index `0` and `n` of the velocity component normal to it, so that
+/// component has `n + 1` faces along the axis. The kind of each side ([`Side`]) says which
+/// velocity and pressure conditions hold there; the grid only stores it and answers the
+/// questions of [`Side`] (which quantities are prescribed, how ghost values mirror the
+/// interior); the values of prescribed velocities belong to the fluid solver.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Boundary {
     /// Index `n` is index `0`: the axis wraps around.
     Periodic,
+    /// The axis ends at a physical boundary on each side.
+    Bounded {
+        /// The side at the lower end (`x_d = origin_d`).
+        lower: Side,
+        /// The side at the upper end (`x_d = origin_d + n_d h`).
+        upper: Side,
+    },
+}
+
+impl Boundary {
+    /// A bounded axis with the same kind of side at both ends.
+    pub fn walls(side: Side) -> Self {
+        Boundary::Bounded {
+            lower: side,
+            upper: side,
+        }
+    }
+
+    /// The side at the lower (`upper = false`) or upper end, `None` on a periodic axis.
+    pub fn side(self, upper: bool) -> Option<Side> {
+        match self {
+            Boundary::Periodic => None,
+            Boundary::Bounded { lower, upper: u } => Some(if upper { u } else { lower }),
+        }
+    }
+
+    /// True for a periodic axis.
+    pub fn is_periodic(self) -> bool {
+        self == Boundary::Periodic
+    }
+}
+
+/// What holds at one end of a bounded axis.
+///
+/// Velocities are split into the *normal* component (the one whose faces lie on this boundary)
+/// and the *tangential* ones. Prescribed values are zero except the normal velocity of an
+/// inflow side, which the fluid solver takes from its boundary data.
+///
+/// | side | normal velocity | tangential velocity | pressure |
+/// |---|---|---|---|
+/// | `NoSlip` | 0 | 0 | zero normal gradient |
+/// | `FreeSlip` | 0 | zero normal gradient (no shear) | zero normal gradient |
+/// | `Inflow` | prescribed | 0 | zero normal gradient |
+/// | `Outflow` | zero normal gradient | zero normal gradient | `p = 0` (traction free) |
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Side {
+    /// A solid wall at rest: the fluid sticks to it.
+    NoSlip,
+    /// A solid wall without friction: no flow through it, no shear stress on it.
+    FreeSlip,
+    /// Fluid enters with a prescribed normal velocity (and no tangential velocity).
+    Inflow,
+    /// Fluid leaves freely: zero pressure and zero normal derivative of the velocity.
+    Outflow,
+}
+
+impl Side {
+    /// Whether the normal velocity on this side is prescribed (a Dirichlet value stored in the
+    /// boundary face), rather than an unknown (outflow).
+    pub fn normal_velocity_prescribed(self) -> bool {
+        !matches!(self, Side::Outflow)
+    }
+
+    /// How a ghost value of a tangential velocity component mirrors the interior value next to
+    /// the boundary, for the linear (second-order) closure: `-1` where the tangential velocity
+    /// vanishes on the boundary (`ghost = -interior`), `+1` where its normal derivative does.
+    pub fn tangential_ghost_sign(self) -> f64 {
+        match self {
+            Side::NoSlip | Side::Inflow => -1.0,
+            Side::FreeSlip | Side::Outflow => 1.0,
+        }
+    }
+
+    /// How a ghost value of the pressure (or any cell quantity obeying the pressure condition)
+    /// mirrors the interior value: `-1` where `p = 0` on the boundary (outflow), `+1` where
+    /// its normal gradient vanishes.
+    pub fn pressure_ghost_sign(self) -> f64 {
+        match self {
+            Side::Outflow => -1.0,
+            Side::NoSlip | Side::FreeSlip | Side::Inflow => 1.0,
+        }
+    }
 }
 
 /// Where a discrete quantity lives on the staggered (MAC) grid.
@@ -165,7 +250,8 @@ impl<const D: usize> Grid<D> {
 
     /// Array shape of the quantities living at `loc`.
     ///
-    /// On a periodic axis there are as many faces as cells; a future wall axis will add one.
+    /// On a periodic axis there are as many faces as cells; a bounded axis has one more (the
+    /// faces on both boundaries).
     pub fn shape(&self, loc: Location) -> [usize; D] {
         match loc {
             Location::Cell => self.n,
@@ -183,8 +269,24 @@ impl<const D: usize> Grid<D> {
         let mut s = self.n;
         s[axis] = match self.boundary[axis] {
             Boundary::Periodic => self.n[axis],
+            Boundary::Bounded { .. } => self.n[axis] + 1,
         };
         s
+    }
+
+    /// True when the faces of normal `axis` with index `i` along `axis` lie on a bounded side
+    /// whose normal velocity is prescribed ([`Side::normal_velocity_prescribed`]): index 0 with
+    /// such a lower side, index `n` with such an upper side. Their values are boundary data,
+    /// not unknowns; operators producing face values write 0 there.
+    ///
+    /// # Panics
+    /// If `axis >= D`.
+    #[track_caller]
+    pub fn prescribed_face(&self, axis: usize, i: usize) -> bool {
+        assert!(axis < D, "face axis {axis} out of range for D = {D}");
+        let b = self.boundary[axis];
+        let prescribed = |upper| b.side(upper).is_some_and(Side::normal_velocity_prescribed);
+        (i == 0 && prescribed(false)) || (i == self.n[axis] && prescribed(true))
     }
 
     /// Offset, in grid units from the origin, of index 0 of the quantities living at `loc`:
@@ -209,10 +311,14 @@ impl<const D: usize> Grid<D> {
         std::array::from_fn(|d| (x[d] - self.origin[d]) / self.h - s[d])
     }
 
-    /// True when `x` lies inside the domain (always true along periodic axes).
+    /// True when `x` lies inside the domain, boundaries included (along periodic axes any
+    /// finite coordinate is inside).
     pub fn contains(&self, x: [f64; D]) -> bool {
         (0..D).all(|d| match self.boundary[d] {
             Boundary::Periodic => x[d].is_finite(),
+            Boundary::Bounded { .. } => {
+                x[d] >= self.origin[d] && x[d] <= self.origin[d] + self.n[d] as f64 * self.h
+            }
         })
     }
 }

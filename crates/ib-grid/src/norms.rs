@@ -9,6 +9,11 @@
 //!
 //! For a [`FaceVector`] the sums run over the faces of every component (the discrete analogue
 //! of `int |e|^2 dx` with `|e|^2 = sum_d e_d^2`), and `Linf` is the largest component error.
+//!
+//! On a bounded axis the two boundary faces of the normal component stand for half a control
+//! volume: in the face norms ([`face_error`], [`vector_error`]) they weigh `h^D / 2` in L1 and
+//! L2 (the trapezoid rule, the weights of [`crate::ops::inner_product`]); `Linf` includes them
+//! at full weight. Cell norms are unchanged.
 
 use crate::field::{CellField, FaceField, FaceVector};
 use crate::grid::{Grid, Location, multi_index};
@@ -35,8 +40,14 @@ struct Acc {
 impl Acc {
     #[inline]
     fn push(&mut self, e: f64) {
-        self.l1 += e.abs();
-        self.l2sq += e * e;
+        self.push_weighted(e, 1.0);
+    }
+
+    /// Adds `e`, standing for `w` times the volume of one value.
+    #[inline]
+    fn push_weighted(&mut self, e: f64, w: f64) {
+        self.l1 += w * e.abs();
+        self.l2sq += w * e * e;
         self.linf = self.linf.max(e.abs());
     }
 
@@ -92,9 +103,19 @@ fn sample_error<const D: usize>(
     mut exact: impl FnMut([f64; D]) -> f64,
 ) -> ErrorNorms {
     let shape = grid.shape(loc);
+    // The boundary faces of the normal component on a bounded axis weigh 1/2.
+    let half_axis = match loc {
+        Location::Face(a) if !grid.boundary(a).is_periodic() => Some(a),
+        _ => None,
+    };
     let mut acc = Acc::default();
     for (k, &v) in values.iter().enumerate() {
-        acc.push(v - shift - exact(grid.position(loc, multi_index(shape, k))));
+        let i = multi_index(shape, k);
+        let w = match half_axis {
+            Some(a) if i[a] == 0 || i[a] + 1 == shape[a] => 0.5,
+            _ => 1.0,
+        };
+        acc.push_weighted(v - shift - exact(grid.position(loc, i)), w);
     }
     acc.finish(grid.cell_volume())
 }

@@ -2,7 +2,9 @@
 
 mod common;
 
-use common::{box_grid, discrete_curl_field, random_cell, random_vector, seeded};
+use common::{
+    box_grid, discrete_curl_field, div_grad_and_laplacian, random_cell, random_vector, seeded,
+};
 use ib_grid::ops::{
     AdvectionForm, advection, divergence, gradient, kinetic_energy, laplacian_cell, laplacian_face,
     laplacian_vector, vorticity,
@@ -21,11 +23,7 @@ macro_rules! identity_tests {
                 let g = box_grid::<$d>($n);
                 let mut rng = seeded(1);
                 let p = random_cell(&g, &mut rng);
-                let mut gp = FaceVector::zeros(&g);
-                let (mut dgp, mut lp) = (CellField::zeros(&g), CellField::zeros(&g));
-                gradient(&g, &p, &mut gp);
-                divergence(&g, &gp, &mut dgp);
-                laplacian_cell(&g, &p, &mut lp);
+                let (dgp, lp) = div_grad_and_laplacian(&g, &p);
                 let scale = p.max_abs() / (g.h() * g.h());
                 let mut diff = dgp.clone();
                 diff.axpy(-1.0, &lp);

@@ -12,6 +12,7 @@ fn bench_dim<const D: usize>(c: &mut Criterion, n: usize) {
         rho: 1.0,
         mu: 0.01,
         advection: Advection::SkewSymmetric,
+        drag: 0.0,
     };
     let mut solver = PeriodicFftSolver::new(&g, params).unwrap();
     let u0 = FaceVector::from_fn(&g, |x| {

@@ -46,7 +46,7 @@
 //! let n = 16;
 //! let h = 2.0 * std::f64::consts::PI / n as f64;
 //! let grid = Grid::<2>::periodic([n, n], h, [0.0, 0.0]).unwrap();
-//! let params = FluidParams { rho: 1.0, mu: 0.1, advection: Advection::None };
+//! let params = FluidParams { rho: 1.0, mu: 0.1, drag: 0.0, advection: Advection::None };
 //! let mut solver = PeriodicFftSolver::new(&grid, params).unwrap();
 //! let tg = TaylorGreen2d { nu: 0.1, rho: 1.0 };
 //! let u0 = FaceVector::from_fn(&grid, |x| tg.velocity(x, 0.0));
@@ -65,8 +65,12 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod boundary;
+mod elliptic;
 mod error;
 pub mod exact;
+mod mg_solver;
+pub mod multigrid;
 mod params;
 mod periodic;
 mod solver;
@@ -74,8 +78,10 @@ mod spectral;
 mod state;
 mod symbols;
 
+pub use boundary::BoundaryVelocity;
 pub use error::FluidError;
 pub use ib_grid::AdvectionForm;
+pub use mg_solver::{DEFAULT_TOLERANCE, MultigridSolver};
 pub use params::{Advection, FluidParams};
 pub use periodic::{PeriodicFftSolver, SOURCE_BALANCE_TOLERANCE};
 pub use solver::FluidSolver;

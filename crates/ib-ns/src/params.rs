@@ -33,7 +33,13 @@ impl Advection {
     }
 }
 
-/// Uniform density, dynamic viscosity and advection scheme of the fluid.
+/// Uniform density, dynamic viscosity, linear drag and advection scheme of the fluid.
+///
+/// The momentum equation the solvers advance is
+/// `rho (du/dt + N(u)) + grad p = mu lap u - drag u + f + body`; `drag` is a linear friction
+/// coefficient (force per volume per velocity), the air resistance of a soap film, say.
+/// A uniform body force `b` against drag alone drives a uniform flow to the terminal speed
+/// `b / drag`. Viscosity and drag are treated by Crank–Nicolson.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
@@ -44,10 +50,13 @@ pub struct FluidParams {
     pub mu: f64,
     /// Advection scheme (`Advection::None` for Stokes flow).
     pub advection: Advection,
+    /// Linear drag coefficient `lambda >= 0` of the term `-lambda u` (0: none).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub drag: f64,
 }
 
 impl FluidParams {
-    /// Checks that `rho` is positive and finite and `mu` non-negative and finite.
+    /// Checks that `rho` is positive and finite and `mu` and `drag` non-negative and finite.
     pub fn validate(&self) -> Result<(), FluidError> {
         if !(self.rho.is_finite() && self.rho > 0.0) {
             return Err(FluidError::BadParameter {
@@ -60,6 +69,13 @@ impl FluidParams {
             return Err(FluidError::BadParameter {
                 name: "mu",
                 value: self.mu,
+                requirement: "non-negative and finite",
+            });
+        }
+        if !(self.drag.is_finite() && self.drag >= 0.0) {
+            return Err(FluidError::BadParameter {
+                name: "drag",
+                value: self.drag,
                 requirement: "non-negative and finite",
             });
         }

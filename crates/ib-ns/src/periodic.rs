@@ -52,7 +52,10 @@ impl<const D: usize> Spectral<D> {
         forcing: &Forcing<'_, D>,
         dt: f64,
     ) {
+        // Crank–Nicolson on viscosity and drag: the implicit side is (a0 + drag/2 - b L) u, the
+        // explicit side (a0 - drag/2 + b L) u^n.
         let (a0, b) = (params.rho / dt, 0.5 * params.mu);
+        let (a_impl, a_expl) = (a0 + 0.5 * params.drag, a0 - 0.5 * params.drag);
         let nl = self.fft.row_len();
         for d in 0..D {
             let ud = u.component(d).as_slice();
@@ -67,11 +70,11 @@ impl<const D: usize> Spectral<D> {
                 let ub = &ud[span.clone()];
                 if lap {
                     for (r, &u) in r.iter_mut().zip(ub) {
-                        *r = b * *r + a0 * u + body;
+                        *r = b * *r + a_expl * u + body;
                     }
                 } else {
                     for (r, &u) in r.iter_mut().zip(ub) {
-                        *r = a0 * u + body;
+                        *r = a_expl * u + body;
                     }
                 }
                 if let Some(f) = f {
@@ -108,7 +111,7 @@ impl<const D: usize> Spectral<D> {
             &mut self.spec_u,
             &mut self.spec_p,
             forcing.source.is_some(),
-            a0,
+            a_impl,
             b,
             self.scale,
         );
@@ -134,11 +137,13 @@ impl<const D: usize> Spectral<D> {
 /// Crank–Nicolson system
 ///
 /// ```text
-///   rho ((u^{n+1} - u^n)/dt + N^{n+1/2}) + G p^{n+1/2} = mu L (u^{n+1} + u^n)/2 + f + body
+///   rho ((u^{n+1} - u^n)/dt + N^{n+1/2}) + G p^{n+1/2}
+///       = (mu L - drag) (u^{n+1} + u^n)/2 + f + body
 ///   D u^{n+1} = s
 /// ```
 ///
-/// 1. The right-hand side `r = rho/dt u^n + mu/2 L u^n - rho N^{n+1/2} + f + body` is built in
+/// 1. The right-hand side `r = (rho/dt - drag/2) u^n + mu/2 L u^n - rho N^{n+1/2} + f + body`
+///    is built in
 ///    real space with the stencils of [`ib_grid::ops`], one component and one row at a time,
 ///    each row going straight into its real FFT while in cache; each component (and `s`, if
 ///    present) is transformed forward once.
@@ -146,7 +151,7 @@ impl<const D: usize> Spectral<D> {
 ///    `w_d = exp(2 pi i k_d / n_d)`, the MAC operators have the exact symbols
 ///    `D_d = (w_d - 1)/h` (divergence), `G_d = (1 - conj(w_d))/h` (gradient) and
 ///    `-lambda = -sum_d 4 sin^2(pi k_d / n_d)/h^2` (Laplacian, at every location), so with
-///    `A = rho/dt + mu lambda/2`:
+///    `A = rho/dt + drag/2 + mu lambda/2`:
 ///    `u* = r / A`, `phi = (sum_d D_d u*_d - s) / (-lambda)` (`phi = 0` for `k = 0`),
 ///    `u_d = u*_d - G_d phi`, `p = A phi`.
 /// 3. The `D` velocity components and the pressure are transformed back.
@@ -196,7 +201,6 @@ impl<const D: usize> PeriodicFftSolver<D> {
         for axis in 0..D {
             match grid.boundary(axis) {
                 Boundary::Periodic => {}
-                #[allow(unreachable_patterns)]
                 boundary => {
                     return Err(FluidError::UnsupportedBoundary {
                         solver: "periodic FFT",
@@ -295,6 +299,12 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
             return Err(FluidError::NonFinite { what: "body force" });
         }
         self.check_shapes(state, forcing);
+        if forcing.density.is_some() {
+            return Err(FluidError::Unsupported {
+                solver: "periodic FFT",
+                what: "a variable density (use the multigrid solver)",
+            });
+        }
         if let Some(s) = forcing.source {
             let total = s.sum();
             let scale: f64 = s.as_slice().iter().map(|v| v.abs()).sum();
@@ -368,6 +378,7 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
             max_velocity,
             cfl: max_velocity * dt / g.h(),
             advection_evaluations,
+            linear_iterations: 0,
         })
     }
 }

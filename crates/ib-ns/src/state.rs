@@ -1,5 +1,6 @@
 //! What a fluid step reads and writes: the state, the forcing and the step report.
 
+use crate::boundary::BoundaryVelocity;
 use ib_grid::{CellField, FaceVector, Grid};
 
 /// The fluid state between steps.
@@ -48,6 +49,13 @@ pub struct Forcing<'a, const D: usize> {
     /// Volume source `s` with `D u = s` (sources and sinks); must sum to zero when every axis is
     /// periodic.
     pub source: Option<&'a CellField<D>>,
+    /// Mass density on the faces (component `d` at the faces of normal `d`), the uniform
+    /// density plus the spread excess mass of the structures: `rho = rho0 + S M`. `None` means
+    /// the uniform `FluidParams::rho`. Only solvers that handle variable density accept it.
+    pub density: Option<&'a FaceVector<D>>,
+    /// Prescribed normal velocity on the inflow sides of bounded axes, at `t^{n+1}`; `None`
+    /// means zero there. Only solvers for bounded grids read it.
+    pub inflow: Option<&'a BoundaryVelocity<D>>,
 }
 
 impl<const D: usize> Forcing<'_, D> {
@@ -57,6 +65,8 @@ impl<const D: usize> Forcing<'_, D> {
             force: None,
             body: [0.0; D],
             source: None,
+            density: None,
+            inflow: None,
         }
     }
 }
@@ -79,4 +89,7 @@ pub struct StepInfo {
     /// How many times the advection term `N(u)` was evaluated in this step: 0 for Stokes,
     /// 1 for an Adams–Bashforth step, 2 for a first step with its midpoint predictor.
     pub advection_evaluations: u32,
+    /// Krylov iterations of the linear solves of the step, summed over the velocity and
+    /// pressure solves (0 for a direct solver such as the FFT one).
+    pub linear_iterations: u32,
 }

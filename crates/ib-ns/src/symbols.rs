@@ -70,7 +70,7 @@ impl<const D: usize> Symbols<D> {
 
     /// Solves every mode in place: `u[d]` holds `r_d` on entry and `u_d` on exit; `p` holds `s`
     /// on entry when `with_source` (anything otherwise) and `p` on exit. Every output is
-    /// multiplied by `scale` (the inverse-FFT normalization); `a0 = rho/dt`, `b = mu/2`.
+    /// multiplied by `scale` (the inverse-FFT normalization); `a0 = rho/dt + drag/2`, `b = mu/2`.
     pub(crate) fn solve(
         &self,
         u: &mut [Vec<Complex<f64>>; D],

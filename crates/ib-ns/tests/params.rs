@@ -20,9 +20,14 @@ fn advection_schemes_map_to_grid_forms() {
         rho: 2.0,
         mu: 0.5,
         advection: Advection::None,
+        drag: 0.0,
     };
     assert_eq!(p.nu(), 0.25);
     assert!(p.validate().is_ok());
+    for drag in [-1.0, f64::NAN, f64::INFINITY] {
+        let q = FluidParams { drag, ..p };
+        assert!(q.validate().is_err(), "drag {drag}");
+    }
 }
 
 #[cfg(feature = "serde")]
@@ -32,10 +37,18 @@ fn fluid_params_round_trip_and_reject_unknown_fields() {
         rho: 1.5,
         mu: 0.01,
         advection: Advection::Conservative,
+        drag: 0.25,
     };
     let text = serde_json::to_string(&p).unwrap();
-    assert_eq!(text, r#"{"rho":1.5,"mu":0.01,"advection":"Conservative"}"#);
+    assert_eq!(
+        text,
+        r#"{"rho":1.5,"mu":0.01,"advection":"Conservative","drag":0.25}"#
+    );
     assert_eq!(serde_json::from_str::<FluidParams>(&text).unwrap(), p);
+    // The drag may be left out (no drag).
+    let no_drag = r#"{"rho":1.5,"mu":0.01,"advection":"Conservative"}"#;
+    let q = serde_json::from_str::<FluidParams>(no_drag).unwrap();
+    assert_eq!(q.drag, 0.0);
     for name in ["None", "Advective", "Conservative", "SkewSymmetric"] {
         let a: Advection = serde_json::from_str(&format!("\"{name}\"")).unwrap();
         assert_eq!(format!("{a:?}"), name);

@@ -16,6 +16,7 @@ fn params(advection: Advection) -> FluidParams {
         rho: 1.3,
         mu: 0.07,
         advection,
+        drag: 0.0,
     }
 }
 
@@ -154,6 +155,7 @@ macro_rules! projection_tests {
                         force: Some(&f),
                         body: std::array::from_fn(|d| 0.3 * d as f64 - 0.2),
                         source: Some(&s),
+                        ..Forcing::none()
                     };
                     for _ in 0..2 {
                         let info = solver.step(&mut state, &forcing, 0.01).unwrap();
@@ -186,6 +188,7 @@ macro_rules! projection_tests {
                     force: Some(&f),
                     body,
                     source: Some(&s),
+                    ..Forcing::none()
                 };
                 solver.step(&mut state, &forcing, dt).unwrap();
                 let mut du = state.u.clone();
@@ -370,6 +373,7 @@ macro_rules! projection_tests {
                         rho,
                         mu,
                         advection: Advection::None,
+                        drag: 0.0,
                     };
                     assert!(matches!(
                         PeriodicFftSolver::new(&g, p),
@@ -381,6 +385,7 @@ macro_rules! projection_tests {
                     rho: 1.0,
                     mu: 0.0,
                     advection: Advection::SkewSymmetric,
+                    drag: 0.0,
                 };
                 assert!(PeriodicFftSolver::new(&g, p).is_ok());
             }

@@ -21,6 +21,7 @@ fn stokes_decay<const D: usize>(n: usize, u0: impl Fn([f64; D]) -> [f64; D], mod
         rho,
         mu,
         advection: Advection::None,
+        drag: 0.0,
     };
     let mut solver = PeriodicFftSolver::new(&g, params).unwrap();
     let init = FaceVector::from_fn(&g, &u0);
@@ -143,6 +144,7 @@ fn skew_symmetric(rho: f64, nu: f64) -> FluidParams {
         rho,
         mu: nu * rho,
         advection: Advection::SkewSymmetric,
+        drag: 0.0,
     }
 }
 

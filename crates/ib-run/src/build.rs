@@ -1,11 +1,16 @@
 //! Turning a checked case into a ready simulation: grid, solver, structures, sources, tracers.
 
-use crate::case::{Case, ForceSpec, InitialVelocity, ShapeSpec, TracerSpec};
+use crate::case::{
+    Case, End, ForceSpec, InflowProfile, InitialVelocity, MassAmount, MassMethod, ShapeSpec,
+    SideSpec, TracerSpec, sides,
+};
 use crate::initial::exact_velocity;
-use crate::plan::Plan;
-use crate::simulation::{PointSource, Setup, Simulation};
-use ib_grid::{FaceVector, Grid};
-use ib_ns::{FluidParams, FluidState, PeriodicFftSolver};
+use crate::mass::Mass;
+use crate::plan::{FluidSolverKind, Plan};
+use crate::simulation::{Body, Inflow, PointSource, Setup, Simulation};
+use ib_grid::{Boundary, FaceVector, Grid, Side};
+use ib_ns::{FluidParams, FluidSolver, FluidState, MultigridSolver, PeriodicFftSolver};
+use ib_structure::PenaltyMass;
 use ib_structure::builders::{self, Shape};
 use ib_structure::{BeamTarget, Beams, Springs, Structure, TargetMotion, Tethers, Topology};
 use thiserror::Error;
@@ -45,14 +50,31 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
     assert_eq!(case.dimension(), D, "case dimension does not match D");
     let plan = Plan::new(case);
     let n: [usize; D] = std::array::from_fn(|d| case.grid.cells[d]);
-    let grid = Grid::periodic(n, case.h(), arr(&case.grid.lower))?;
+    let side = |s: SideSpec| match s {
+        SideSpec::NoSlip => Side::NoSlip,
+        SideSpec::FreeSlip => Side::FreeSlip,
+        SideSpec::Inflow => Side::Inflow,
+        SideSpec::Outflow => Side::Outflow,
+    };
+    let boundary: [Boundary; D] = std::array::from_fn(|a| match sides(case, a) {
+        None => Boundary::Periodic,
+        Some((l, u)) => Boundary::Bounded {
+            lower: side(l),
+            upper: side(u),
+        },
+    });
+    let grid = Grid::new(n, case.h(), arr(&case.grid.lower), boundary)?;
     ib_delta::check_support(case.kernel, &grid)?;
     let params = FluidParams {
         rho: case.fluid.density.get(),
         mu: case.fluid.viscosity.get(),
         advection: case.fluid.advection,
+        drag: case.fluid.drag.get(),
     };
-    let solver = PeriodicFftSolver::new(&grid, params)?;
+    let solver: Box<dyn FluidSolver<D>> = match plan.solver {
+        FluidSolverKind::PeriodicFft => Box::new(PeriodicFftSolver::new(&grid, params)?),
+        FluidSolverKind::Multigrid => Box::new(MultigridSolver::new(&grid, params)?),
+    };
     let nu = params.mu / params.rho;
     let u = match case.initial_velocity {
         InitialVelocity::Rest => FaceVector::zeros(&grid),
@@ -61,15 +83,39 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         }),
     };
     let fluid = FluidState::from_velocity(&grid, u);
-    let mut structures = Vec::with_capacity(case.structures.len());
+    let mut bodies = Vec::with_capacity(case.structures.len());
     for s in &case.structures {
-        structures.push(
-            build_structure::<D>(s).map_err(|source| BuildError::Structure {
-                name: s.name.clone(),
-                source,
-            })?,
-        );
+        let err = |source| BuildError::Structure {
+            name: s.name.clone(),
+            source,
+        };
+        let structure = build_structure::<D>(s).map_err(err)?;
+        bodies.push(match &s.mass {
+            None => Body::new(structure),
+            Some(m) => {
+                let np = structure.points().len();
+                let per_point = match m.amount {
+                    MassAmount::Total(t) => t.get() / np as f64,
+                    MassAmount::PerPoint(p) => p.get(),
+                };
+                let mass = match m.method {
+                    MassMethod::Spread => Mass::Spread {
+                        masses: vec![per_point; np],
+                    },
+                    MassMethod::Penalty { stiffness } => Mass::Penalty(
+                        PenaltyMass::new(structure.points(), vec![per_point; np], stiffness.get())
+                            .map_err(err)?,
+                    ),
+                };
+                Body::with_mass(structure, mass)
+            }
+        });
     }
+    let inflow = case
+        .inflow
+        .iter()
+        .map(|f| inflow_of::<D>(f, &grid))
+        .collect();
     let sources = case
         .sources
         .iter()
@@ -80,23 +126,48 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         })
         .collect();
     let tracers = case.tracers.iter().flat_map(tracer_points::<D>).collect();
-    let body_force = if case.body_force.is_empty() {
-        [0.0; D]
-    } else {
-        arr(&case.body_force)
-    };
+    let vector = |v: &[f64]| if v.is_empty() { [0.0; D] } else { arr(v) };
+    let body_force = vector(&case.body_force);
+    let gravity = vector(&case.gravity);
     Ok(Simulation::new(Setup {
         grid,
         kernel: case.kernel,
         plan,
-        solver: Box::new(solver),
+        solver,
         fluid,
-        structures,
+        bodies,
         tracers,
         sources,
         body_force,
+        gravity,
+        inflow,
         dt: case.time.dt.get(),
     }))
+}
+
+/// The prescribed velocity of one inflow side: uniform, or a parabola that vanishes at the
+/// bounded transverse walls (product over those axes of `4 s (1 - s)`, `s` the fraction across).
+fn inflow_of<const D: usize>(f: &crate::case::InflowSpec, grid: &Grid<D>) -> Inflow<D> {
+    let v = f.velocity.get();
+    let (lo, len) = (grid.origin(), grid.lengths());
+    let walls: Vec<usize> = (0..D)
+        .filter(|&a| a != f.axis && !grid.boundary(a).is_periodic())
+        .collect();
+    let profile: Box<dyn Fn([f64; D]) -> f64 + Send> = match f.profile {
+        InflowProfile::Uniform => Box::new(move |_| v),
+        InflowProfile::Parabolic => Box::new(move |x: [f64; D]| {
+            walls.iter().fold(v, |acc, &a| {
+                let s = (x[a] - lo[a]) / len[a];
+                acc * 4.0 * s * (1.0 - s)
+            })
+        }),
+    };
+    Inflow {
+        axis: f.axis,
+        upper: f.side == End::Upper,
+        profile,
+        scale: f.scale,
+    }
 }
 
 fn build_structure<const D: usize>(

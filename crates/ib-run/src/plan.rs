@@ -4,7 +4,9 @@
 //! interpolation, a Stokes case computes no advection, a case without sources builds no source
 //! field, and so on. The plan is logged at the start of a run and printed by `ib run`.
 
-use crate::case::{Case, ForceSpec, SolverChoice, shape_point_count};
+use crate::case::{
+    Case, ForceSpec, MassMethod, SolverChoice, shape_point_count, sides, spreads_mass,
+};
 use ib_delta::KernelKind;
 use ib_ns::Advection;
 use std::fmt;
@@ -14,6 +16,9 @@ use std::fmt;
 pub enum FluidSolverKind {
     /// Uniform density, every axis periodic: the whole step is diagonal in Fourier space.
     PeriodicFft,
+    /// Walls or a spread (variable) density: projection with multigrid-preconditioned
+    /// Krylov solves.
+    Multigrid,
 }
 
 /// One structure in the plan.
@@ -25,6 +30,8 @@ pub struct StructurePlan {
     pub points: usize,
     /// Force model names.
     pub models: Vec<&'static str>,
+    /// How its excess mass is modelled (`None`: neutrally buoyant).
+    pub mass: Option<&'static str>,
 }
 
 /// The stages a case runs.
@@ -44,8 +51,14 @@ pub struct Plan {
     pub kernel: KernelKind,
     /// Structures (empty: no force spreading, no interpolation of structure velocities).
     pub structures: Vec<StructurePlan>,
-    /// Whether excess mass is spread onto the grid (never yet: every structure is neutrally buoyant).
+    /// Whether excess mass is spread onto the grid (false: no density work at all).
     pub spread_mass: bool,
+    /// Boundary of each axis, as text (`periodic`, `NoSlip/NoSlip`...).
+    pub boundaries: Vec<String>,
+    /// Whether a linear drag acts on the fluid.
+    pub drag: bool,
+    /// Whether gravity acts on excess mass (some structure has mass and gravity is nonzero).
+    pub gravity: bool,
     /// Number of point sources (0: no source field is built; div u = 0).
     pub sources: usize,
     /// Number of tracer markers (0: no tracer interpolation).
@@ -78,6 +91,10 @@ impl Plan {
                         ForceSpec::Tethers { .. } => "tethers",
                     })
                     .collect(),
+                mass: s.mass.as_ref().map(|m| match m.method {
+                    MassMethod::Spread => "mass spread onto the grid",
+                    MassMethod::Penalty { .. } => "mass on penalty ghost points",
+                }),
             })
             .collect();
         let tracers = case
@@ -88,22 +105,52 @@ impl Plan {
                 crate::case::TracerSpec::Lattice { counts, .. } => counts.iter().product(),
             })
             .sum();
-        let solver_reason = match case.fluid.solver {
-            SolverChoice::Auto => {
-                "every axis is periodic and the density is uniform (no structure carries mass)"
-                    .to_string()
-            }
-            SolverChoice::PeriodicFft => "asked for by the case".to_string(),
+        let d = case.dimension();
+        let boundaries: Vec<String> = (0..d)
+            .map(|a| match sides(case, a) {
+                None => "periodic".to_string(),
+                Some((l, u)) => format!("{l:?}/{u:?}"),
+            })
+            .collect();
+        let bounded = (0..d).any(|a| sides(case, a).is_some());
+        let spread_mass = spreads_mass(case);
+        let (solver, solver_reason) = match case.fluid.solver {
+            SolverChoice::Auto if !bounded && !spread_mass => (
+                FluidSolverKind::PeriodicFft,
+                "every axis is periodic and the density is uniform (no structure spreads mass)"
+                    .to_string(),
+            ),
+            SolverChoice::Auto => (
+                FluidSolverKind::Multigrid,
+                match (bounded, spread_mass) {
+                    (true, true) => "the grid has walls and a structure spreads mass",
+                    (true, false) => "the grid has a bounded axis, where the FFT does not apply",
+                    _ => "a structure spreads its mass, so the density varies",
+                }
+                .to_string(),
+            ),
+            SolverChoice::PeriodicFft => (
+                FluidSolverKind::PeriodicFft,
+                "asked for by the case".to_string(),
+            ),
+            SolverChoice::Multigrid => (
+                FluidSolverKind::Multigrid,
+                "asked for by the case".to_string(),
+            ),
         };
+        let has_mass = case.structures.iter().any(|s| s.mass.is_some());
         Self {
             dimension: case.dimension(),
             cells: case.grid.cells.clone(),
-            solver: FluidSolverKind::PeriodicFft,
+            solver,
             solver_reason,
+            boundaries,
+            drag: case.fluid.drag.get() > 0.0,
+            gravity: has_mass && case.gravity.iter().any(|g| *g != 0.0),
             advection: case.fluid.advection,
             kernel: case.kernel,
             structures,
-            spread_mass: false,
+            spread_mass,
             sources: case.sources.len(),
             tracers,
             body_force: case.body_force.iter().any(|v| *v != 0.0),
@@ -132,6 +179,7 @@ impl fmt::Display for Plan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let cells: Vec<String> = self.cells.iter().map(|n| n.to_string()).collect();
         writeln!(f, "plan: {}D, grid {}", self.dimension, cells.join(" x "))?;
+        writeln!(f, "  boundaries     {}", self.boundaries.join(", "))?;
         writeln!(
             f,
             "  fluid solver   {:?} ({})",
@@ -161,10 +209,11 @@ impl fmt::Display for Plan {
             for s in &self.structures {
                 writeln!(
                     f,
-                    "    {:<12} {} points, {}",
+                    "    {:<12} {} points, {}{}",
                     s.name,
                     s.points,
-                    s.models.join(" + ")
+                    s.models.join(" + "),
+                    s.mass.map_or(String::new(), |m| format!(", {m}"))
                 )?;
             }
         }
@@ -188,6 +237,8 @@ impl fmt::Display for Plan {
             }
         )?;
         writeln!(f, "  body force     {}", on(self.body_force))?;
+        writeln!(f, "  drag           {}", on(self.drag))?;
+        writeln!(f, "  gravity        {}", on(self.gravity))?;
         write!(
             f,
             "  steps          {} (output every {}, VTK {})",

@@ -8,12 +8,20 @@
 //! X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2
 //! ```
 //!
-//! Tracer markers move by the same midpoint rule with no force. Only the stages in the
+//! With excess mass (see [`crate::mass`]) the density `rho = rho0 + S(X^{n+1/2}) M` is spread
+//! at the half step and gravity adds `M g` to the Lagrangian force, or penalty ghost points
+//! carry the mass and add `K (Y - X)`. On a bounded axis every structure point must keep the
+//! kernel's clearance from the boundary (see [`ib_delta::check_clearance`]); a point that does
+//! not stops the run with an error naming the structure, the point and the step.
+//!
+//! Tracer markers move by the same midpoint rule with no force; near a bounded side they move
+//! with the velocity interpolated at the nearest point that keeps the clearance. Only the stages in the
 //! [`Plan`] run; [`StageCounts`] records how often each ran, so a test can prove that a
 //! skipped stage never does.
 
+use crate::mass::Mass;
 use crate::plan::Plan;
-use ib_delta::{KernelKind, interpolate_vector, spread_cell, spread_vector};
+use ib_delta::{KernelKind, interpolate_vector, spread_cell, spread_face, spread_vector};
 use ib_grid::{CellField, FaceVector, Grid};
 use ib_ns::{FluidError, FluidSolver, FluidState, Forcing, StepInfo};
 use ib_structure::{Structure, TimeFunction};
@@ -26,23 +34,39 @@ pub struct Body<const D: usize> {
     pub structure: Structure<D>,
     /// Current positions X^n.
     pub x: Vec<[f64; D]>,
+    /// Excess mass, if the structure is not neutrally buoyant.
+    pub mass: Option<Mass<D>>,
     half: Vec<[f64; D]>,
     vel: Vec<[f64; D]>,
     force: Vec<[f64; D]>,
 }
 
 impl<const D: usize> Body<D> {
-    /// A body at the structure's initial positions.
+    /// A neutrally buoyant body at the structure's initial positions.
     pub fn new(structure: Structure<D>) -> Self {
         let x = structure.points().to_vec();
         let n = x.len();
         Self {
             structure,
+            mass: None,
             half: x.clone(),
             x,
             vel: vec![[0.0; D]; n],
             force: vec![[0.0; D]; n],
         }
+    }
+
+    /// A body carrying excess mass.
+    pub fn with_mass(structure: Structure<D>, mass: Mass<D>) -> Self {
+        Self {
+            mass: Some(mass),
+            ..Self::new(structure)
+        }
+    }
+
+    /// The positions at the last half step `X^{n-1/2}` (where the last forces were evaluated).
+    pub fn half_positions(&self) -> &[[f64; D]] {
+        &self.half
     }
 }
 
@@ -66,6 +90,8 @@ pub struct StageCounts {
     pub spread: u64,
     /// Source field constructions.
     pub sources: u64,
+    /// Spreadings of excess mass onto the grid (density builds).
+    pub density: u64,
     /// Evaluations of the advection term, as the fluid solver reports them.
     pub advection: u64,
     /// Fluid steps.
@@ -88,6 +114,16 @@ pub enum StepError {
         /// The step that produced it.
         step: usize,
     },
+    /// A structure point came closer to a bounded side than the kernel allows.
+    #[error("structure `{structure}` at step {step}: {source}")]
+    Boundary {
+        /// Structure name.
+        structure: String,
+        /// The step at which it happened.
+        step: usize,
+        /// Which point, where, and the clearance required.
+        source: ib_delta::DeltaError,
+    },
     /// The fluid velocity became NaN or infinite.
     #[error("the fluid velocity is not finite after step {step} (t = {t})")]
     NonFiniteVelocity {
@@ -104,7 +140,9 @@ struct Workspace<const D: usize> {
     force: FaceVector<D>,
     u_old: FaceVector<D>,
     source: Option<CellField<D>>,
+    density: Option<FaceVector<D>>,
     tracer_half: Vec<[f64; D]>,
+    tracer_clamped: Vec<[f64; D]>,
     tracer_vel: Vec<[f64; D]>,
 }
 
@@ -119,6 +157,10 @@ pub struct Simulation<const D: usize> {
     tracers: Vec<[f64; D]>,
     sources: Vec<PointSource<D>>,
     body_force: [f64; D],
+    gravity: [f64; D],
+    rho0: f64,
+    inflow: Vec<Inflow<D>>,
+    boundary_velocity: Option<ib_ns::BoundaryVelocity<D>>,
     dt: f64,
     t: f64,
     step: usize,
@@ -139,16 +181,32 @@ pub struct Setup<const D: usize> {
     pub solver: Box<dyn FluidSolver<D>>,
     /// The initial fluid state.
     pub fluid: FluidState<D>,
-    /// Structures.
-    pub structures: Vec<Structure<D>>,
+    /// Structures, with their excess mass.
+    pub bodies: Vec<Body<D>>,
     /// Tracer markers.
     pub tracers: Vec<[f64; D]>,
     /// Point sources.
     pub sources: Vec<PointSource<D>>,
     /// Uniform body force density.
     pub body_force: [f64; D],
+    /// Gravitational acceleration acting on the excess mass of the structures.
+    pub gravity: [f64; D],
+    /// Prescribed normal velocities of the inflow sides.
+    pub inflow: Vec<Inflow<D>>,
     /// Time step.
     pub dt: f64,
+}
+
+/// A prescribed normal velocity on one inflow side: `u_axis = scale(t) profile(x)`.
+pub struct Inflow<const D: usize> {
+    /// The axis the side bounds.
+    pub axis: usize,
+    /// The upper (`true`) or lower end.
+    pub upper: bool,
+    /// The velocity component `u_axis` at a face centre, at full strength.
+    pub profile: Box<dyn Fn([f64; D]) -> f64 + Send>,
+    /// Time modulation of the profile.
+    pub scale: TimeFunction,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -158,16 +216,25 @@ impl<const D: usize> Simulation<D> {
             force: FaceVector::zeros(&s.grid),
             u_old: FaceVector::zeros(&s.grid),
             source: (!s.sources.is_empty()).then(|| CellField::zeros(&s.grid)),
+            density: s.plan.spread_mass.then(|| FaceVector::zeros(&s.grid)),
             tracer_half: s.tracers.clone(),
+            tracer_clamped: s.tracers.clone(),
             tracer_vel: vec![[0.0; D]; s.tracers.len()],
         };
+        let boundary_velocity =
+            (!s.inflow.is_empty()).then(|| ib_ns::BoundaryVelocity::zeros(&s.grid));
+        let rho0 = s.solver.params().rho;
         Self {
+            rho0,
+            gravity: s.gravity,
+            inflow: s.inflow,
+            boundary_velocity,
             grid: s.grid,
             kernel: s.kernel,
             plan: s.plan,
             solver: s.solver,
             fluid: s.fluid,
-            bodies: s.structures.into_iter().map(Body::new).collect(),
+            bodies: s.bodies,
             tracers: s.tracers,
             sources: s.sources,
             body_force: s.body_force,
@@ -241,6 +308,15 @@ impl<const D: usize> Simulation<D> {
         self.solver.set_pressure_output(on);
     }
 
+    /// Total excess mass of all structures.
+    pub fn excess_mass(&self) -> f64 {
+        self.bodies
+            .iter()
+            .filter_map(|b| b.mass.as_ref())
+            .map(Mass::total)
+            .sum()
+    }
+
     /// Total elastic energy of all structures at the current positions and time.
     pub fn elastic_energy(&self) -> f64 {
         self.bodies
@@ -257,20 +333,24 @@ impl<const D: usize> Simulation<D> {
         let kernel = self.kernel;
         // 1. Half step of the Lagrangian points with J(X^n) u^n.
         let moving = !self.bodies.is_empty() || !self.tracers.is_empty();
+        let bounded = !grid.is_periodic();
         if moving {
             let _s = tracing::trace_span!("interpolate_n").entered();
             for b in &mut self.bodies {
+                if bounded {
+                    check_clearance(grid, kernel, b, &b.x, self.step)?;
+                }
                 interpolate_vector(kernel, grid, &self.fluid.u, &b.x, &mut b.vel);
                 advance(&mut b.half, &b.x, &b.vel, 0.5 * dt);
+                if bounded {
+                    check_clearance(grid, kernel, b, &b.half, self.step)?;
+                }
             }
             if !self.tracers.is_empty() {
-                interpolate_vector(
-                    kernel,
-                    grid,
-                    &self.fluid.u,
-                    &self.tracers,
-                    &mut self.work.tracer_vel,
-                );
+                let w = &mut self.work;
+                clamp_into(grid, kernel, &self.tracers, &mut w.tracer_clamped);
+                let u = &self.fluid.u;
+                interpolate_vector(kernel, grid, u, &w.tracer_clamped, &mut w.tracer_vel);
                 advance(
                     &mut self.work.tracer_half,
                     &self.tracers,
@@ -289,9 +369,45 @@ impl<const D: usize> Simulation<D> {
                     *f = [0.0; D];
                 }
                 b.structure.accumulate_force(&b.half, t_half, &mut b.force);
+                match b.mass.as_mut() {
+                    None => {}
+                    Some(Mass::Spread { masses }) => {
+                        for (f, m) in b.force.iter_mut().zip(masses.iter()) {
+                            for d in 0..D {
+                                f[d] += m * self.gravity[d];
+                            }
+                        }
+                    }
+                    Some(Mass::Penalty(p)) => {
+                        p.predict(dt);
+                        p.accumulate_force(&b.half, &mut b.force);
+                        p.finish(&b.half, self.gravity, dt);
+                    }
+                }
                 spread_vector(kernel, grid, &b.half, &b.force, &mut self.work.force);
             }
             self.counts.spread += 1;
+        }
+        // The density of the excess mass at the half step.
+        if let Some(rho) = self.work.density.as_mut() {
+            let _s = tracing::trace_span!("density").entered();
+            rho.fill(self.rho0);
+            for b in &self.bodies {
+                if let Some(Mass::Spread { masses }) = &b.mass {
+                    for d in 0..D {
+                        spread_face(kernel, grid, &b.half, masses, rho.component_mut(d));
+                    }
+                }
+            }
+            self.counts.density += 1;
+        }
+        // Inflow velocities at the end of the step.
+        if let Some(bv) = self.boundary_velocity.as_mut() {
+            let t_next = self.t + dt;
+            for inflow in &self.inflow {
+                let c = inflow.scale.eval(t_next);
+                bv.set_fn(grid, inflow.axis, inflow.upper, |x| c * (inflow.profile)(x));
+            }
         }
         // 3. Sources at the half step, balanced by a uniform external sink.
         if let Some(s) = self.work.source.as_mut() {
@@ -319,6 +435,8 @@ impl<const D: usize> Simulation<D> {
                 force: (!self.bodies.is_empty()).then_some(&self.work.force),
                 body: self.body_force,
                 source: self.work.source.as_ref(),
+                density: self.work.density.as_ref(),
+                inflow: self.boundary_velocity.as_ref(),
             };
             self.solver.step(&mut self.fluid, &forcing, dt)?
         };
@@ -327,8 +445,15 @@ impl<const D: usize> Simulation<D> {
         // 5. Full step of the points with J(X^{n+1/2}) (u^n + u^{n+1})/2.
         if moving {
             let _s = tracing::trace_span!("interpolate_half").entered();
-            average_into(&mut self.work.u_old, &self.fluid.u);
-            let u_mid = &self.work.u_old;
+            let Workspace {
+                u_old,
+                tracer_half,
+                tracer_clamped,
+                tracer_vel,
+                ..
+            } = &mut self.work;
+            average_into(u_old, &self.fluid.u);
+            let u_mid: &FaceVector<D> = u_old;
             for b in &mut self.bodies {
                 interpolate_vector(kernel, grid, u_mid, &b.half, &mut b.vel);
                 for (x, v) in b.x.iter_mut().zip(&b.vel) {
@@ -338,14 +463,9 @@ impl<const D: usize> Simulation<D> {
                 }
             }
             if !self.tracers.is_empty() {
-                interpolate_vector(
-                    kernel,
-                    grid,
-                    u_mid,
-                    &self.work.tracer_half,
-                    &mut self.work.tracer_vel,
-                );
-                for (x, v) in self.tracers.iter_mut().zip(&self.work.tracer_vel) {
+                clamp_into(grid, kernel, tracer_half, tracer_clamped);
+                interpolate_vector(kernel, grid, u_mid, tracer_clamped, tracer_vel);
+                for (x, v) in self.tracers.iter_mut().zip(tracer_vel.iter()) {
                     for d in 0..D {
                         x[d] += dt * v[d];
                     }
@@ -388,6 +508,41 @@ impl<const D: usize> Simulation<D> {
             });
         }
         Ok(())
+    }
+}
+
+/// Refuses a configuration of `b` with a point too close to a bounded side.
+fn check_clearance<const D: usize>(
+    grid: &Grid<D>,
+    kernel: KernelKind,
+    b: &Body<D>,
+    x: &[[f64; D]],
+    step: usize,
+) -> Result<(), StepError> {
+    ib_delta::check_clearance(kernel, grid, x).map_err(|source| StepError::Boundary {
+        structure: b.structure.name().to_string(),
+        step,
+        source,
+    })
+}
+
+/// Copies `x` into `out`, moving each point along the bounded axes into the region where the
+/// kernel keeps its clearance (`W/2` cells from each side); periodic axes are left alone.
+fn clamp_into<const D: usize>(
+    grid: &Grid<D>,
+    kernel: KernelKind,
+    x: &[[f64; D]],
+    out: &mut [[f64; D]],
+) {
+    let margin = 0.5 * kernel.width() as f64 * grid.h();
+    let (lo, len) = (grid.origin(), grid.lengths());
+    for (o, x) in out.iter_mut().zip(x) {
+        *o = *x;
+        for d in 0..D {
+            if !grid.boundary(d).is_periodic() {
+                o[d] = x[d].clamp(lo[d] + margin, lo[d] + len[d] - margin);
+            }
+        }
     }
 }
 

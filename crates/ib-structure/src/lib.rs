@@ -36,6 +36,14 @@
 //! count once, at construction; `stiffness_bound` bounds the Hessian's spectrum for a later
 //! explicit-stability estimate. See [`ForceModel`] for the details.
 //!
+//! ## Penalty mass
+//!
+//! A [`PenaltyMass`] gives a structure mass without spreading it to the grid (Kim and Peskin
+//! 2007): each tied IB point is pulled by a stiff spring `K` towards a massive ghost point `Y`,
+//! the fluid feels `F = K (Y - X)`, and the ghost obeys `M Y'' = -K (Y - X) + M g`. The object
+//! owns the ghost state and splits its midpoint update into `predict`, `accumulate_force` and
+//! `finish`; with `X` held fixed the update is stable iff `dt < 2 sqrt(M / K)`.
+//!
 //! Every constructor validates its input and returns a [`StructureError`] that names the
 //! field, the value and what is allowed.
 //!
@@ -72,6 +80,7 @@ mod beams;
 pub mod builders;
 mod error;
 mod model;
+mod penalty;
 #[cfg(feature = "serde")]
 mod serde_array;
 mod springs;
@@ -84,6 +93,7 @@ mod vector;
 pub use beams::{BeamTarget, Beams, Bend, bending_stiffness_from_rigidity};
 pub use error::StructureError;
 pub use model::ForceModel;
+pub use penalty::{CurveEnds, Ghost, PenaltyMass};
 pub use springs::{Link, RestLength, SpringLaw, Springs};
 pub use structure::{Structure, extents};
 pub use tethers::{TargetMotion, Tether, Tethers};

@@ -2,6 +2,8 @@
 //! runs and checking them against references; a table on stdout and
 //! `target/validation/NAME/summary.json`.
 
+mod channels;
+mod falling_disk;
 mod membrane;
 mod metric;
 mod pressurized_circle;
@@ -47,6 +49,21 @@ const VALIDATIONS: &[Validation] = &[
         name: "sphere_membrane_3d",
         about: "ellipsoidal membrane relaxing to a sphere: volume drift and final shape",
         run: sphere::run,
+    },
+    Validation {
+        name: "poiseuille_2d",
+        about: "plane Poiseuille flow between no-slip walls: steady profile to round-off",
+        run: channels::run_poiseuille,
+    },
+    Validation {
+        name: "channel_3d",
+        about: "3D channel, parabolic inflow and outflow: steady profile and pressure",
+        run: channels::run_channel_3d,
+    },
+    Validation {
+        name: "falling_disk_2d",
+        about: "heavy disk falling in a box: terminal velocity, spread vs penalty mass",
+        run: falling_disk::run,
     },
 ];
 

@@ -47,6 +47,11 @@ pub enum AdvectionForm {
 
 /// Writes the advection term `N(u)` in the chosen `form` into `out` (overwritten).
 ///
+/// On a grid with a bounded axis this runs the index-based [`general`](super::general) path:
+/// tangential components and the outflow normal component are read through their ghost rules,
+/// the stored boundary faces are read as they are, and the boundary faces of prescribed sides
+/// get 0.
+///
 /// # Panics
 /// If a component of `u` or `out` does not have the face shape of `grid`.
 #[track_caller]
@@ -56,23 +61,64 @@ pub fn advection<const D: usize>(
     form: AdvectionForm,
     out: &mut FaceVector<D>,
 ) {
+    if !grid.is_periodic() {
+        return super::general::advection(grid, u, form, out);
+    }
+    check_pair(grid, u, out);
+    with_term(form, grid.h(), RowSweep { grid, u, out });
+}
+
+/// Checks that every component of the input and output has the face shape of `grid`.
+#[track_caller]
+pub(crate) fn check_pair<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, out: &FaceVector<D>) {
     for d in 0..D {
         check_face(grid, u.component(d));
         check_face(grid, out.component(d));
     }
-    let ih = 1.0 / grid.h();
-    let half_ih = 0.5 * ih;
-    // term(V-, V+, u-, u, u+)
+}
+
+/// A loop over the output faces that evaluates the advection term from a point formula
+/// `term(V-, V+, u-, u, u+)` (see the [module docs](self)). The row path and the
+/// [`general`](super::general) path implement it, so the formulas of the forms are written
+/// once, in [`with_term`].
+pub(crate) trait Sweep {
+    /// Runs the loop with the point formula `term`.
+    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy);
+}
+
+/// Runs `sweep` with the point formula of `form` on a grid of spacing `h`.
+pub(crate) fn with_term(form: AdvectionForm, h: f64, sweep: impl Sweep) {
+    let half_ih = 0.5 * (1.0 / h);
     match form {
-        AdvectionForm::Conservative => advect(grid, u, out, |vm, vp, um, u0, up| {
-            (vp * (up + u0) - vm * (u0 + um)) * half_ih
-        }),
-        AdvectionForm::Advective => advect(grid, u, out, |vm, vp, um, u0, up| {
-            (vp * (up - u0) + vm * (u0 - um)) * half_ih
-        }),
-        AdvectionForm::SkewSymmetric => advect(grid, u, out, |vm, vp, um, _u0, up| {
-            (vp * up - vm * um) * half_ih
-        }),
+        AdvectionForm::Conservative => {
+            sweep.run(|vm, vp, um, u0, up| (vp * (up + u0) - vm * (u0 + um)) * half_ih)
+        }
+        AdvectionForm::Advective => {
+            sweep.run(|vm, vp, um, u0, up| (vp * (up - u0) + vm * (u0 - um)) * half_ih)
+        }
+        AdvectionForm::SkewSymmetric => {
+            sweep.run(|vm, vp, um, _u0, up| (vp * up - vm * um) * half_ih)
+        }
+    }
+}
+
+/// The mean of two values: the interpolation of the advecting velocities `V` and `W`.
+#[inline(always)]
+pub(crate) fn mean(a: f64, b: f64) -> f64 {
+    0.5 * (a + b)
+}
+
+/// The row-wise sweep of a periodic grid.
+struct RowSweep<'a, const D: usize> {
+    grid: &'a Grid<D>,
+    u: &'a FaceVector<D>,
+    out: &'a mut FaceVector<D>,
+}
+
+impl<const D: usize> Sweep for RowSweep<'_, D> {
+    #[inline(always)]
+    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy) {
+        advect(self.grid, self.u, self.out, term);
     }
 }
 
@@ -101,7 +147,7 @@ fn advect<const D: usize>(
                 let ins = [row(ua, mb), row(ua, zero), row(ua, pb)];
                 if b == a {
                     row_apply(bnd, orow, ins, |o, [um, u0, up]| {
-                        let (vm, vp) = (0.5 * (um + u0), 0.5 * (u0 + up));
+                        let (vm, vp) = (mean(um, u0), mean(u0, up));
                         *o += term(vm, vp, um, u0, up);
                     });
                 } else {
@@ -116,7 +162,7 @@ fn advect<const D: usize>(
                         row(ub, add(pb, ma)),
                     ];
                     row_apply(bnd, orow, ins, |o, [um, u0, up, v0, vma, vb, vbma]| {
-                        let (vm, vp) = (0.5 * (v0 + vma), 0.5 * (vb + vbma));
+                        let (vm, vp) = (mean(v0, vma), mean(vb, vbma));
                         *o += term(vm, vp, um, u0, up);
                     });
                 }

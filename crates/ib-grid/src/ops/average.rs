@@ -1,23 +1,26 @@
 //! Averages between locations, for output: face values to cell centres.
 
 use crate::field::{CellField, FaceField};
-use crate::grid::{Boundary, Grid, strides};
+use crate::grid::{Grid, strides};
 
 /// Writes into `out` the average of the two faces of each cell normal to the field's axis:
-/// `out[i] = (f[i] + f[i + e_d]) / 2` (a velocity component at cell centres, for output).
+/// `out[i] = (f[i] + f[i + e_d]) / 2` (a velocity component at cell centres, for output). On a
+/// bounded axis `d` both are stored faces (no ghost value is needed).
 ///
 /// # Panics
 /// If the fields are not shaped for `grid`.
 #[track_caller]
 pub fn face_to_cell<const D: usize>(grid: &Grid<D>, f: &FaceField<D>, out: &mut CellField<D>) {
+    let d = f.axis();
+    // Only the field's own axis makes the face and cell arrays differ in shape.
+    if !grid.boundary(d).is_periodic() {
+        return super::general::face_to_cell(grid, f, out);
+    }
     super::check_face(grid, f);
     super::check_cell(grid, out);
-    let d = f.axis();
     let n = grid.n();
     let stride = strides(n)[d];
-    let wrap = match grid.boundary(d) {
-        Boundary::Periodic => (n[d] - 1) * stride,
-    };
+    let wrap = (n[d] - 1) * stride;
     let src = f.as_slice();
     for (k, v) in out.as_mut_slice().iter_mut().enumerate() {
         let i_d = (k / stride) % n[d];

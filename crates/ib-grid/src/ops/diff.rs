@@ -8,9 +8,14 @@
 //! Face `i` of normal `d` is the lower face of cell `i`, so `u_d[i + e_d] - u_d[i]` is the
 //! difference across cell `i` and `p[i] - p[i - e_d]` the difference across face `i`. The two
 //! are negative adjoints, `<G p, u> = -<p, D u>`, and `D G` is the standard Laplacian.
+//!
+//! On a grid with a bounded axis the public functions run the index-based
+//! [`general`](super::general) path: the divergence reads the stored boundary faces, the
+//! gradient writes 0 at the boundary faces of prescribed sides and uses the pressure ghost
+//! (`p = 0` on the boundary) at an outflow side.
 
 use super::rows::{Rows, row_apply, unit};
-use super::{check_cell, check_face};
+use super::{check_cell, check_face, general};
 use crate::field::{CellField, FaceVector};
 use crate::grid::Grid;
 
@@ -51,6 +56,9 @@ fn divergence_row<const D: usize>(
 /// If a field does not have the shape its location has on `grid`.
 #[track_caller]
 pub fn divergence<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, out: &mut CellField<D>) {
+    if !grid.is_periodic() {
+        return general::divergence(grid, u, out);
+    }
     check_cell(grid, out);
     for d in 0..D {
         check_face(grid, u.component(d));
@@ -68,11 +76,12 @@ pub fn divergence<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, out: &mut C
 /// time into `row` and calls `visit(start, row)` after each, `start` being the linear offset of
 /// the row in a cell field. Rows come in memory order.
 ///
-/// For reductions (the largest divergence, say) that need not store the whole field.
+/// For reductions (the largest divergence, say) that need not store the whole field; it serves
+/// the periodic (FFT) solver only.
 ///
 /// # Panics
-/// If a component of `u` does not have the face shape of `grid` or `row` is not as long as a
-/// row of cells.
+/// If some axis of `grid` is bounded (use [`divergence`] there), if a component of `u` does
+/// not have the face shape of `grid` or if `row` is not as long as a row of cells.
 #[track_caller]
 pub fn divergence_rows<const D: usize>(
     grid: &Grid<D>,
@@ -80,6 +89,10 @@ pub fn divergence_rows<const D: usize>(
     row: &mut [f64],
     mut visit: impl FnMut(usize, &mut [f64]),
 ) {
+    assert!(
+        grid.is_periodic(),
+        "divergence_rows runs on fully periodic grids only; use divergence"
+    );
     for d in 0..D {
         check_face(grid, u.component(d));
     }
@@ -94,10 +107,16 @@ pub fn divergence_rows<const D: usize>(
 
 /// Writes the gradient of the cell field `p` on the faces into `out`.
 ///
+/// Boundary faces of prescribed sides get 0; at an outflow side the boundary face gets the
+/// gradient consistent with `p = 0` there, `-+2 p / h` from the adjacent cell.
+///
 /// # Panics
 /// If a field does not have the shape its location has on `grid`.
 #[track_caller]
 pub fn gradient<const D: usize>(grid: &Grid<D>, p: &CellField<D>, out: &mut FaceVector<D>) {
+    if !grid.is_periodic() {
+        return general::gradient(grid, p, out);
+    }
     check_cell(grid, p);
     for d in 0..D {
         check_face(grid, out.component(d));

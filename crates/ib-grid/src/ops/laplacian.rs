@@ -6,12 +6,23 @@
 //!
 //! On a periodic grid cells and faces have the same index space, so the stencil (and its
 //! Fourier symbol `-sum_d 4 sin^2(pi k_d / n_d) / h^2`) is the same at every location. On the
-//! cells `L = D G` exactly.
+//! cells `L = D G` exactly, on any grid.
+//!
+//! On a grid with a bounded axis the public functions run the index-based
+//! [`general`](super::general) path: cells use the pressure ghost rule, velocity components the
+//! velocity ghost rules, and the boundary faces of prescribed sides get 0.
 
 use super::rows::{Rows, row_apply, unit};
-use super::{check_cell, check_face};
+use super::{check_cell, check_face, general};
 use crate::field::{CellField, FaceField, FaceVector};
 use crate::grid::Grid;
+
+/// The Laplacian stencil: `v[K - 1]` is the centre, the others its `K - 1` neighbours.
+#[inline(always)]
+pub(crate) fn stencil<const K: usize>(v: [f64; K], ih2: f64) -> f64 {
+    let (centre, neighbours) = (v[K - 1], &v[..K - 1]);
+    (neighbours.iter().fold(0.0, |s, x| s + x) - (K - 1) as f64 * centre) * ih2
+}
 
 /// The Laplacian of `x` along the row through `outer`, written into `orow`.
 #[inline(always)]
@@ -31,9 +42,7 @@ fn laplacian_row<const D: usize>(
     // One fused pass per row (a benchmark showed one pass per axis to be twice as slow).
     if D == 2 {
         let ins = [l, r, row(unit(0, -1)), row(unit(0, 1)), here];
-        row_apply(b, orow, ins, |o, [a, b, c, d, e]| {
-            *o = (a + b + c + d - 4.0 * e) * ih2
-        });
+        row_apply(b, orow, ins, |o, v| *o = stencil(v, ih2));
     } else {
         let ins = [
             l,
@@ -44,9 +53,7 @@ fn laplacian_row<const D: usize>(
             row(unit(1, 1)),
             here,
         ];
-        row_apply(b, orow, ins, |o, [a, b, c, d, e, f, g]| {
-            *o = (a + b + c + d + e + f - 6.0 * g) * ih2
-        });
+        row_apply(b, orow, ins, |o, v| *o = stencil(v, ih2));
     }
 }
 
@@ -59,23 +66,31 @@ fn laplacian_slice<const D: usize>(grid: &Grid<D>, shape: [usize; D], x: &[f64],
     });
 }
 
-/// Writes the Laplacian of the cell field `x` into `out`.
+/// Writes the Laplacian of the cell field `x` into `out` (pressure ghost rule beyond bounded
+/// sides: Neumann mirror `+x`, outflow Dirichlet `-x`).
 ///
 /// # Panics
 /// If a field does not have the cell shape of `grid`.
 #[track_caller]
 pub fn laplacian_cell<const D: usize>(grid: &Grid<D>, x: &CellField<D>, out: &mut CellField<D>) {
+    if !grid.is_periodic() {
+        return general::laplacian_cell(grid, x, out);
+    }
     check_cell(grid, x);
     check_cell(grid, out);
     laplacian_slice(grid, x.shape(), x.as_slice(), out.as_mut_slice());
 }
 
-/// Writes the Laplacian of the face field `x` into `out` (same normal axis).
+/// Writes the Laplacian of the velocity component `x` into `out` (same normal axis), with the
+/// velocity ghost rules beyond bounded sides; the boundary faces of prescribed sides get 0.
 ///
 /// # Panics
 /// If the fields have different axes or do not have the face shape of `grid`.
 #[track_caller]
 pub fn laplacian_face<const D: usize>(grid: &Grid<D>, x: &FaceField<D>, out: &mut FaceField<D>) {
+    if !grid.is_periodic() {
+        return general::laplacian_face(grid, x, out);
+    }
     assert_eq!(
         x.axis(),
         out.axis(),
@@ -106,10 +121,12 @@ pub fn laplacian_vector<const D: usize>(
 /// linear offset of the row in the field. Rows come in memory order.
 ///
 /// This lets a caller consume the Laplacian while it is still in cache (a solver assembling a
-/// right-hand side row by row, say) instead of storing and re-reading a whole field.
+/// right-hand side row by row, say) instead of storing and re-reading a whole field. It serves
+/// the periodic (FFT) solver only.
 ///
 /// # Panics
-/// If `x` does not have the face shape of `grid` or `row` is not as long as a row.
+/// If some axis of `grid` is bounded (use [`laplacian_face`] there), if `x` does not have the
+/// face shape of `grid` or if `row` is not as long as a row.
 #[track_caller]
 pub fn laplacian_face_rows<const D: usize>(
     grid: &Grid<D>,
@@ -117,6 +134,10 @@ pub fn laplacian_face_rows<const D: usize>(
     row: &mut [f64],
     mut visit: impl FnMut(usize, &mut [f64]),
 ) {
+    assert!(
+        grid.is_periodic(),
+        "laplacian_face_rows runs on fully periodic grids only; use laplacian_face"
+    );
     check_face(grid, x);
     let rows = Rows::new(grid, x.shape());
     assert_eq!(

@@ -7,7 +7,8 @@
 //! [`row_apply`] runs the interior of a row on plain sub-slices, so the inner loop has no index
 //! arithmetic and no wrap-around test, and handles the two end points separately.
 //!
-//! Index wrapping asks the [`Boundary`] of the axis ([`wrap`]); only periodic axes exist today.
+//! Index wrapping asks the [`Boundary`] of the axis ([`wrap`]). This is the fast path of fully
+//! periodic grids only; grids with a bounded axis go through [`super::general`].
 
 use crate::grid::{Boundary, Grid, strides};
 
@@ -24,6 +25,9 @@ pub(crate) fn wrap(b: Boundary, i: usize, s: isize, n: usize) -> usize {
             } else {
                 j as usize
             }
+        }
+        Boundary::Bounded { .. } => {
+            panic!("the row-wise stencil path runs on periodic axes only")
         }
     }
 }

@@ -16,10 +16,17 @@
 //! ```
 //!
 //! Both steps are second-order accurate, and the curl of a discrete gradient [`super::gradient`]
-//! is zero to round-off (already on the edges).
+//! is zero to round-off (already on the edges) on a periodic grid.
+//!
+//! On a grid with a bounded axis the [`general`] path reads the velocity
+//! through its ghost rules: the edges on a boundary (`i_a = 0` or `n_a`) use the mirrored
+//! tangential velocity, so at a no-slip wall `w` is the one-sided wall vorticity `2 u_t / h`.
+//! There the curl of a gradient vanishes only on the edges not lying on a no-slip, inflow or
+//! outflow side (a gradient does not satisfy those sides' tangential conditions); with
+//! free-slip walls it vanishes everywhere.
 
-use super::check_face;
 use super::rows::{Rows, add, row_apply, unit};
+use super::{check_face, general};
 use crate::field::{CellField, FaceVector};
 use crate::grid::Grid;
 
@@ -36,16 +43,15 @@ pub const fn vorticity_components(d: usize) -> usize {
 /// If a component of `u` does not have the face shape of `grid`.
 #[track_caller]
 pub fn vorticity<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>) -> Vec<CellField<D>> {
+    if !grid.is_periodic() {
+        return general::vorticity(grid, u);
+    }
     for d in 0..D {
         check_face(grid, u.component(d));
     }
-    let axes: Vec<(usize, usize)> = if D == 2 {
-        vec![(0, 1)]
-    } else {
-        vec![(1, 2), (2, 0), (0, 1)]
-    };
     let mut edge = CellField::zeros(grid);
-    axes.into_iter()
+    curl_axes(D)
+        .into_iter()
         .map(|(a, b)| {
             edge_curl(grid, u, a, b, edge.as_mut_slice());
             let mut out = CellField::zeros(grid);
@@ -53,6 +59,27 @@ pub fn vorticity<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>) -> Vec<CellF
             out
         })
         .collect()
+}
+
+/// The axes `(a, b)` of each vorticity component, in output order.
+pub(crate) fn curl_axes(d: usize) -> Vec<(usize, usize)> {
+    if d == 2 {
+        vec![(0, 1)]
+    } else {
+        vec![(1, 2), (2, 0), (0, 1)]
+    }
+}
+
+/// The edge curl `((u_b[i] - u_b[i - e_a]) - (u_a[i] - u_a[i - e_b])) / h`.
+#[inline(always)]
+pub(crate) fn edge_point(b0: f64, bm: f64, a0: f64, am: f64, ih: f64) -> f64 {
+    ((b0 - bm) - (a0 - am)) * ih
+}
+
+/// The average of the four edges around a cell.
+#[inline(always)]
+pub(crate) fn average_point(w0: f64, wa: f64, wb: f64, wab: f64) -> f64 {
+    0.25 * (w0 + wa + wb + wab)
 }
 
 fn edge_curl<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, a: usize, b: usize, o: &mut [f64]) {
@@ -70,7 +97,7 @@ fn edge_curl<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, a: usize, b: usi
             row(ua, unit(b, -1)),
         ];
         row_apply(bnd, &mut o[start..start + n], ins, |o, [b0, bm, a0, am]| {
-            *o = ((b0 - bm) - (a0 - am)) * ih;
+            *o = edge_point(b0, bm, a0, am, ih);
         });
     });
 }
@@ -94,7 +121,7 @@ fn average_edges_to_cells<const D: usize>(
             &mut o[start..start + n],
             ins,
             |o, [w0, wa, wb, wab]| {
-                *o = 0.25 * (w0 + wa + wb + wab);
+                *o = average_point(w0, wa, wb, wab);
             },
         );
     });

@@ -14,6 +14,19 @@ pub fn seeded(seed: u64) -> Rng {
     Rng::seed_from_u64(seed)
 }
 
+/// `(D G p, L p)`: the divergence of the gradient and the cell Laplacian of `p`.
+pub fn div_grad_and_laplacian<const D: usize>(
+    g: &Grid<D>,
+    p: &CellField<D>,
+) -> (CellField<D>, CellField<D>) {
+    let mut gp = FaceVector::zeros(g);
+    let (mut dgp, mut lp) = (CellField::zeros(g), CellField::zeros(g));
+    ib_grid::ops::gradient(g, p, &mut gp);
+    ib_grid::ops::divergence(g, &gp, &mut dgp);
+    ib_grid::ops::laplacian_cell(g, p, &mut lp);
+    (dgp, lp)
+}
+
 /// Fills `x` with values uniform in `[-1, 1)`.
 pub fn fill(rng: &mut Rng, x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = rng.random_range(-1.0..1.0));
@@ -40,31 +53,48 @@ pub fn box_grid<const D: usize>(n: [usize; D]) -> Grid<D> {
 }
 
 /// `u = curl A` with `A_c` on the edges (lower corner along the two axes other than `c`),
-/// random; in 2D only `A_2 = psi` on the nodes. `D u = 0` exactly up to round-off.
+/// random; in 2D only `A_2 = psi` on the nodes. `D u = 0` exactly up to round-off. Along a
+/// bounded axis the edges on the two boundaries get `A = 0`, so the normal velocity vanishes on
+/// every bounded side.
 pub fn discrete_curl_field<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVector<D> {
     let n = g.n();
     let h = g.h();
     let comps = if D == 2 { vec![2] } else { vec![0, 1, 2] };
-    let mut a: Vec<Vec<f64>> = vec![vec![0.0; g.cell_count()]; 3];
+    let bounded = |d: usize| !g.boundary(d).is_periodic();
+    // Edges parallel to c: cell-like along c, node-like (n + 1 on a bounded axis) elsewhere.
+    let shape = |c: usize| -> [usize; D] {
+        std::array::from_fn(|d| n[d] + (d != c && bounded(d)) as usize)
+    };
+    let mut a: Vec<Vec<f64>> = vec![Vec::new(); 3];
     for &c in &comps {
+        let s = shape(c);
+        a[c] = vec![0.0; s.iter().product()];
         fill(rng, &mut a[c]);
+        for (k, v) in a[c].iter_mut().enumerate() {
+            let i = multi_index(s, k);
+            if (0..D).any(|d| d != c && bounded(d) && (i[d] == 0 || i[d] == n[d])) {
+                *v = 0.0;
+            }
+        }
     }
     let at = |c: usize, idx: [usize; D], shift_axis: usize| -> f64 {
         if c >= 3 || (D == 2 && c != 2) {
             return 0.0;
         }
+        let s = shape(c);
         let mut j = idx;
         if shift_axis < D {
-            j[shift_axis] = (j[shift_axis] + 1) % n[shift_axis];
+            j[shift_axis] = (j[shift_axis] + 1) % s[shift_axis];
         }
-        a[c][linear_index(n, j)]
+        a[c][linear_index(s, j)]
     };
     let mut u = FaceVector::zeros(g);
     for d in 0..D {
         let (p, q) = ((d + 1) % 3, (d + 2) % 3);
         let f = u.component_mut(d);
-        for k in 0..g.cell_count() {
-            let i = multi_index(n, k);
+        let fs = f.shape();
+        for (k, v) in f.as_mut_slice().iter_mut().enumerate() {
+            let i = multi_index(fs, k);
             // u_d = d_p A_q - d_q A_p
             let dp_aq = if p < D {
                 at(q, i, p) - at(q, i, D)
@@ -76,7 +106,7 @@ pub fn discrete_curl_field<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVe
             } else {
                 0.0
             };
-            f.as_mut_slice()[k] = (dp_aq - dq_ap) / h;
+            *v = (dp_aq - dq_ap) / h;
         }
     }
     u

@@ -9,12 +9,14 @@ mod load;
 mod numbers;
 mod schema;
 mod validate;
+mod validate_flow;
 
 pub use error::CaseError;
 pub use load::{load, parse};
-pub use numbers::{AtLeast3, NonNegative, Positive};
+pub use numbers::{AtLeast3, Finite, NonNegative, Positive};
 pub use schema::*;
 pub use validate::shape_point_count;
+pub use validate_flow::{sides, spreads_mass};
 
 impl Case {
     /// Dimension of the case (2 or 3): the length of `grid.cells`.

@@ -59,6 +59,13 @@ checked!(
     "a finite number >= 0"
 );
 checked!(AtLeast3, usize, |v| v >= 3, "an integer >= 3");
+checked!(Finite, f64, |v| v.is_finite(), "a finite number");
+
+impl Default for NonNegative {
+    fn default() -> Self {
+        Self(0.0)
+    }
+}
 
 #[cfg(test)]
 mod tests {

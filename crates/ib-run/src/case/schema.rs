@@ -5,7 +5,7 @@
 //! must be positive or finite are checked while the file is parsed, so the error carries the
 //! line and column of the bad value.
 
-use super::numbers::{AtLeast3, NonNegative, Positive};
+use super::numbers::{AtLeast3, Finite, NonNegative, Positive};
 use ib_delta::KernelKind;
 use ib_ns::Advection;
 use ib_structure::{RestLength, SpringLaw, TimeFunction};
@@ -30,9 +30,16 @@ pub struct Case {
     #[serde(default)]
     pub initial_velocity: InitialVelocity,
     /// Uniform body force density (force per unit volume), one entry per axis; empty or
-    /// left out: none.
+    /// left out: none. (For a fluid driven by its own weight, `rho g`.)
     #[serde(default)]
     pub body_force: Vec<f64>,
+    /// Gravitational acceleration acting on the structures' excess mass, one entry per axis;
+    /// empty or left out: none. The fluid's own weight is `body_force`.
+    #[serde(default)]
+    pub gravity: Vec<f64>,
+    /// Prescribed normal velocities of the inflow sides of the grid.
+    #[serde(default)]
+    pub inflow: Vec<InflowSpec>,
     /// Immersed elastic structures.
     #[serde(default)]
     pub structures: Vec<StructureSpec>,
@@ -62,16 +69,94 @@ pub struct GridSpec {
     pub lower: Vec<f64>,
     /// Upper corner of the domain.
     pub upper: Vec<f64>,
+    /// Boundary of each axis; left out: every axis periodic.
+    #[serde(default)]
+    pub boundary: Vec<AxisBoundary>,
+}
+
+/// The boundary of one axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum AxisBoundary {
+    /// The axis wraps around.
+    Periodic,
+    /// The same kind of side at both ends: `Walls(NoSlip)`.
+    Walls(SideSpec),
+    /// Different sides at the two ends: `Sides(lower: Inflow, upper: Outflow)`.
+    Sides {
+        /// At the lower end.
+        lower: SideSpec,
+        /// At the upper end.
+        upper: SideSpec,
+    },
+}
+
+/// One end of a bounded axis (see `ib_grid::Side`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum SideSpec {
+    /// A wall at rest; the fluid sticks to it.
+    NoSlip,
+    /// A frictionless wall.
+    FreeSlip,
+    /// A prescribed normal velocity (give it in `inflow`).
+    Inflow,
+    /// Traction-free outflow (zero pressure).
+    Outflow,
+}
+
+/// The normal velocity of an inflow side: `u_axis = velocity * profile(x) * scale(t)`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InflowSpec {
+    /// The axis the side bounds.
+    pub axis: usize,
+    /// Which end: `Lower` or `Upper`.
+    pub side: End,
+    /// The velocity component `u_axis` at full strength (negative through an upper side means
+    /// flow into the domain).
+    pub velocity: Finite,
+    /// Shape across the side.
+    #[serde(default)]
+    pub profile: InflowProfile,
+    /// Time modulation (default: constant 1).
+    #[serde(default = "unit_scale")]
+    pub scale: TimeFunction,
+}
+
+fn unit_scale() -> TimeFunction {
+    TimeFunction::Constant(1.0)
+}
+
+/// An end of an axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum End {
+    /// The lower end.
+    Lower,
+    /// The upper end.
+    Upper,
+}
+
+/// The shape of an inflow profile across its side.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+pub enum InflowProfile {
+    /// The same velocity on the whole side.
+    #[default]
+    Uniform,
+    /// A parabola vanishing at the bounded transverse walls, peak `velocity` in the middle
+    /// (periodic transverse axes are uniform).
+    Parabolic,
 }
 
 /// Which fluid solver to use.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 pub enum SolverChoice {
-    /// Let the scene plan choose (periodic and uniform density: FFT).
+    /// Let the scene plan choose (periodic and uniform density: FFT; walls or spread mass:
+    /// multigrid).
     #[default]
     Auto,
     /// The uniform-density periodic FFT solver.
     PeriodicFft,
+    /// The multigrid projection solver (any boundaries, variable density).
+    Multigrid,
 }
 
 /// Fluid properties.
@@ -84,6 +169,10 @@ pub struct FluidSpec {
     pub viscosity: NonNegative,
     /// Advection scheme; `None` solves the unsteady Stokes equations.
     pub advection: Advection,
+    /// Linear drag coefficient lambda of the term `-lambda u` (air resistance of a film);
+    /// left out: 0.
+    #[serde(default)]
+    pub drag: NonNegative,
     /// Fluid solver.
     #[serde(default)]
     pub solver: SolverChoice,
@@ -124,6 +213,42 @@ pub struct StructureSpec {
     /// Elastic force models.
     #[serde(default)]
     pub forces: Vec<ForceSpec>,
+    /// Excess mass (mass beyond that of the fluid it displaces); left out: neutrally buoyant.
+    #[serde(default)]
+    pub mass: Option<MassSpec>,
+}
+
+/// The excess mass of a structure and how it is modelled.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MassSpec {
+    /// How much: `Total(m)` shared equally by the points, or `PerPoint(m)`. May be negative
+    /// (lighter than the fluid).
+    pub amount: MassAmount,
+    /// `Spread` (onto the grid as density; needs the multigrid solver) or
+    /// `Penalty(stiffness: K)` (ghost points tied by springs of stiffness K; keeps the FFT).
+    pub method: MassMethod,
+}
+
+/// How much excess mass.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum MassAmount {
+    /// The total, shared equally by the points.
+    Total(Finite),
+    /// The excess mass of each point.
+    PerPoint(Finite),
+}
+
+/// How a structure's mass enters the simulation.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum MassMethod {
+    /// Spread onto the grid as a variable density (Zhu & Peskin).
+    Spread,
+    /// Massless points tied to massive ghost points (Kim & Peskin).
+    Penalty {
+        /// Stiffness of the tie springs (force per length, per point).
+        stiffness: Positive,
+    },
 }
 
 /// Structure shapes (parametric builders).

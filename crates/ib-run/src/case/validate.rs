@@ -15,7 +15,7 @@ pub struct Problem {
     pub message: String,
 }
 
-fn problem(field: String, key: &'static str, message: String) -> Problem {
+pub(crate) fn problem(field: String, key: &'static str, message: String) -> Problem {
     Problem {
         field,
         key,
@@ -113,6 +113,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
     if !case.body_force.is_empty() {
         len("body_force".into(), "body_force", &case.body_force)?;
     }
+    super::validate_flow::validate_flow(case, d)?;
     let dt = case.time.dt.get();
     let steps = (case.time.end_time.get() / dt).round();
     let end = case.time.end_time.get();
