@@ -238,7 +238,17 @@ impl fmt::Display for Plan {
         )?;
         writeln!(f, "  body force     {}", on(self.body_force))?;
         writeln!(f, "  drag           {}", on(self.drag))?;
-        writeln!(f, "  gravity        {}", on(self.gravity))?;
+        let periodic = self.boundaries.iter().all(|b| b == "periodic");
+        writeln!(
+            f,
+            "  gravity        {}",
+            match (self.gravity, periodic) {
+                (false, _) => "skipped",
+                (true, false) => "on the excess mass (the walls carry its weight)",
+                (true, true) =>
+                    "on the excess mass, its net weight balanced by a uniform mean pressure gradient (periodic domain)",
+            }
+        )?;
         write!(
             f,
             "  steps          {} (output every {}, VTK {})",

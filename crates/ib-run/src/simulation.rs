@@ -14,6 +14,11 @@
 //! kernel's clearance from the boundary (see [`ib_delta::check_clearance`]); a point that does
 //! not stops the run with an error naming the structure, the point and the step.
 //!
+//! On a fully periodic grid nothing can carry the net weight of the excess mass, and the whole
+//! system would accelerate forever; as in periodic sedimentation problems, the fluid then
+//! feels the uniform body force `-(sum M) g / V` (the mean pressure gradient that supports the
+//! suspension), so total momentum is conserved. With walls the walls carry the weight.
+//!
 //! Tracer markers move by the same midpoint rule with no force; near a bounded side they move
 //! with the velocity interpolated at the nearest point that keeps the clearance. Only the stages in the
 //! [`Plan`] run; [`StageCounts`] records how often each ran, so a test can prove that a
@@ -158,6 +163,7 @@ pub struct Simulation<const D: usize> {
     sources: Vec<PointSource<D>>,
     body_force: [f64; D],
     gravity: [f64; D],
+    weight_balance: [f64; D],
     rho0: f64,
     inflow: Vec<Inflow<D>>,
     boundary_velocity: Option<ib_ns::BoundaryVelocity<D>>,
@@ -224,7 +230,22 @@ impl<const D: usize> Simulation<D> {
         let boundary_velocity =
             (!s.inflow.is_empty()).then(|| ib_ns::BoundaryVelocity::zeros(&s.grid));
         let rho0 = s.solver.params().rho;
+        let excess: f64 = s
+            .bodies
+            .iter()
+            .filter_map(|b| b.mass.as_ref())
+            .map(Mass::total)
+            .sum();
+        let volume: f64 = s.grid.lengths().iter().product();
+        let weight_balance = std::array::from_fn(|d| {
+            if s.grid.is_periodic() {
+                -excess * s.gravity[d] / volume
+            } else {
+                0.0
+            }
+        });
         Self {
+            weight_balance,
             rho0,
             gravity: s.gravity,
             inflow: s.inflow,
@@ -433,7 +454,7 @@ impl<const D: usize> Simulation<D> {
             let _s = tracing::trace_span!("fluid").entered();
             let forcing = Forcing {
                 force: (!self.bodies.is_empty()).then_some(&self.work.force),
-                body: self.body_force,
+                body: std::array::from_fn(|d| self.body_force[d] + self.weight_balance[d]),
                 source: self.work.source.as_ref(),
                 density: self.work.density.as_ref(),
                 inflow: self.boundary_velocity.as_ref(),
