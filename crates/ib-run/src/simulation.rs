@@ -340,10 +340,11 @@ impl<const D: usize> Simulation<D> {
 
     /// Total elastic energy of all structures at the current positions and time.
     pub fn elastic_energy(&self) -> f64 {
+        // A fold from +0 (an empty `sum` of floats is -0, which prints as "-0").
         self.bodies
             .iter()
             .map(|b| b.structure.energy(&b.x, self.t))
-            .sum()
+            .fold(0.0, |a, e| a + e)
     }
 
     /// Advances one time step.

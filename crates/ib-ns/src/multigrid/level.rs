@@ -4,7 +4,7 @@
 //! The core is dimension-agnostic (`nd <= 3` axes at run time), so that the const-generic
 //! wrapper monomorphizes nothing heavy.
 
-use super::tables::{Axis, Entry};
+use super::tables::Axis;
 
 /// Points per chunk of a row (the kernels' stack buffer).
 const CHUNK: usize = 256;
@@ -176,53 +176,86 @@ impl Level {
         });
     }
 
-    /// Off-diagonal sums `sum_q w_pq x_q` for the points `k = start, start + step, ... < k1` of
-    /// the row at `outer` (`base` its flat start), into `buf[k - k0]`.
-    #[inline]
-    fn row_off(
-        &self,
-        x: &[f64],
-        outer: &[usize; 3],
-        base: usize,
-        (k0, start, k1, step): (usize, usize, usize, usize),
-        buf: &mut [f64; CHUNK],
-    ) {
-        let last = self.nd - 1;
-        let h2inv = self.h2inv;
-        for k in (start..k1).step_by(step) {
-            buf[k - k0] = 0.0;
-        }
-        for b in 0..last {
-            let e = &self.axes[b].tab[outer[b]];
+    /// The transverse neighbour rows of the row at `outer` (`base` its flat start), in the
+    /// order the off-diagonal sum adds them up.
+    fn row_terms(&self, outer: &[usize; 3], base: usize) -> ([Term; MAX_TERMS], usize) {
+        let mut terms = [Term::default(); MAX_TERMS];
+        let mut len = 0;
+        for b in 0..self.nd - 1 {
             let sb = self.strides[b];
-            for nb in e.neighbours() {
-                let xb = base + nb.j * sb - outer[b] * sb;
-                let xr = &x[xb..xb + self.shape[last]];
+            for nb in self.axes[b].tab[outer[b]].neighbours() {
+                let x = base - outer[b] * sb + nb.j * sb;
                 match &self.beta[b] {
                     Coef::Uniform(v) => {
                         let sumf: f64 = nb.terms.as_slice().iter().map(|t| t.1).sum();
-                        let c = v * sumf * h2inv;
-                        for k in (start..k1).step_by(step) {
-                            buf[k - k0] += c * xr[k];
-                        }
+                        terms[len] = Term {
+                            x,
+                            c: v * sumf * self.h2inv,
+                            field: None,
+                        };
+                        len += 1;
                     }
-                    Coef::Field(fld) => {
+                    Coef::Field(_) => {
                         for &(edge, fac) in nb.terms.as_slice() {
-                            let fb = self.bindex(b, outer, edge);
-                            let fr = &fld[fb..fb + self.shape[last]];
-                            let c = fac * h2inv;
-                            for k in (start..k1).step_by(step) {
-                                buf[k - k0] += c * fr[k] * xr[k];
-                            }
+                            terms[len] = Term {
+                                x,
+                                c: fac * self.h2inv,
+                                field: Some((b, self.bindex(b, outer, edge))),
+                            };
+                            len += 1;
                         }
                     }
                 }
             }
         }
-        // The last axis: neighbours within the row.
+        (terms, len)
+    }
+
+    /// Off-diagonal sums `sum_q w_pq x_q` for the points `k = start + j * STEP` of the row at
+    /// `outer` (`base` its flat start, `terms` its [`Level::row_terms`]), into `buf[j]` for
+    /// every `j < buf.len()`.
+    #[inline]
+    fn row_off<const STEP: usize>(
+        &self,
+        x: &[f64],
+        (outer, base, terms): (&[usize; 3], usize, &[Term]),
+        start: usize,
+        buf: &mut [f64],
+    ) {
+        let m = buf.len();
+        if m == 0 {
+            return;
+        }
+        let span = (m - 1) * STEP + 1;
+        let last = self.nd - 1;
+        let h2inv = self.h2inv;
+        buf.fill(0.0);
+        for t in terms {
+            let xs = &x[t.x + start..][..span];
+            match t.field {
+                None => {
+                    for (j, o) in buf.iter_mut().enumerate() {
+                        *o += t.c * xs[j * STEP];
+                    }
+                }
+                Some((b, f)) => {
+                    let Coef::Field(fld) = &self.beta[b] else {
+                        unreachable!("field term of a uniform coefficient")
+                    };
+                    let fs = &fld[f + start..][..span];
+                    for (j, o) in buf.iter_mut().enumerate() {
+                        *o += t.c * fs[j * STEP] * xs[j * STEP];
+                    }
+                }
+            }
+        }
+        // The last axis: neighbours within the row; standard rows `j_lo..j_hi` without tables.
         let ax = &self.axes[last];
         let xr = &x[base..base + self.shape[last]];
-        let general = |e: &Entry, beta: &dyn Fn(usize) -> f64| -> f64 {
+        let (j_lo, j_hi) = point_range(ax.standard, start, STEP, m);
+        let s_lo = start + j_lo * STEP;
+        let general = |j: usize, beta: &dyn Fn(usize) -> f64| -> f64 {
+            let e = &ax.tab[start + j * STEP];
             let mut s = 0.0;
             for nb in e.neighbours() {
                 let mut w = 0.0;
@@ -233,36 +266,45 @@ impl Level {
             }
             s * h2inv
         };
+        let ends = |head: &mut [f64], tail: &mut [f64], beta: &dyn Fn(usize) -> f64| {
+            for (j, o) in head.iter_mut().enumerate() {
+                *o += general(j, beta);
+            }
+            for (j, o) in tail.iter_mut().enumerate() {
+                *o += general(j_hi + j, beta);
+            }
+        };
+        let (head, rest) = buf.split_at_mut(j_lo);
+        let (mid, tail) = rest.split_at_mut(j_hi - j_lo);
+        let mspan = (mid.len() * STEP).saturating_sub(STEP - 1);
         match &self.beta[last] {
             Coef::Uniform(v) => {
-                let c = v * h2inv;
-                let bfun = |_: usize| *v;
-                for k in (start..k1).step_by(step) {
-                    let e = &ax.tab[k];
-                    buf[k - k0] += if e.standard {
-                        c * (xr[k - 1] + xr[k + 1])
-                    } else if e.active {
-                        general(e, &bfun)
-                    } else {
-                        0.0
-                    };
+                if !mid.is_empty() {
+                    let c = v * h2inv;
+                    let xl = &xr[s_lo - 1..][..mspan];
+                    let xu = &xr[s_lo + 1..][..mspan];
+                    for (j, o) in mid.iter_mut().enumerate() {
+                        *o += c * (xl[j * STEP] + xu[j * STEP]);
+                    }
                 }
+                let bfun = |_: usize| *v;
+                ends(head, tail, &bfun);
             }
             Coef::Field(fld) => {
                 let fb = self.bindex(last, outer, 0);
                 let fr = &fld[fb..fb + ax.m];
-                let eo = ax.eo;
-                let bfun = |edge: usize| fr[edge];
-                for k in (start..k1).step_by(step) {
-                    let e = &ax.tab[k];
-                    buf[k - k0] += if e.standard {
-                        h2inv * (fr[k - eo] * xr[k - 1] + fr[k - eo + 1] * xr[k + 1])
-                    } else if e.active {
-                        general(e, &bfun)
-                    } else {
-                        0.0
-                    };
+                if !mid.is_empty() {
+                    let xl = &xr[s_lo - 1..][..mspan];
+                    let xu = &xr[s_lo + 1..][..mspan];
+                    let fl = &fr[s_lo - ax.eo..][..mspan];
+                    let fu = &fr[s_lo - ax.eo + 1..][..mspan];
+                    for (j, o) in mid.iter_mut().enumerate() {
+                        let i = j * STEP;
+                        *o += h2inv * (fl[i] * xl[i] + fu[i] * xu[i]);
+                    }
                 }
+                let bfun = |edge: usize| fr[edge];
+                ends(head, tail, &bfun);
             }
         }
     }
@@ -281,7 +323,7 @@ impl Level {
         assert_eq!(x.len(), self.len);
         assert_eq!(out.len(), self.len);
         let nl = self.shape[self.nd - 1];
-        let tab = &self.axes[self.nd - 1].tab;
+        let act = self.axes[self.nd - 1].active;
         let mut buf = [0.0; CHUNK];
         self.for_each_row(|outer, base, active| {
             let o = &mut out[base..base + nl];
@@ -289,27 +331,29 @@ impl Level {
                 o.fill(0.0);
                 return;
             }
-            for k0 in (0..nl).step_by(CHUNK) {
-                let k1 = (k0 + CHUNK).min(nl);
-                self.row_off(x, outer, base, (k0, k0, k1, 1), &mut buf);
-                let xr = &x[base..base + nl];
-                let dr = &self.dtot[base..base + nl];
+            o[..act.0].fill(0.0);
+            o[act.1..].fill(0.0);
+            let (terms, nt) = self.row_terms(outer, base);
+            for k0 in (act.0..act.1).step_by(CHUNK) {
+                let k1 = (k0 + CHUNK).min(act.1);
+                let buf = &mut buf[..k1 - k0];
+                self.row_off::<1>(x, (outer, base, &terms[..nt]), k0, buf);
+                let xr = &x[base + k0..base + k1];
+                let dr = &self.dtot[base + k0..base + k1];
+                let o = &mut o[k0..k1];
                 match b {
                     None => {
-                        for k in k0..k1 {
-                            o[k] = dr[k] * xr[k] - buf[k - k0];
+                        for (((o, &d), &xv), &s) in o.iter_mut().zip(dr).zip(xr).zip(&*buf) {
+                            *o = d * xv - s;
                         }
                     }
                     Some(b) => {
-                        let br = &b[base..base + nl];
-                        for k in k0..k1 {
-                            o[k] = br[k] - (dr[k] * xr[k] - buf[k - k0]);
+                        let br = &b[base + k0..base + k1];
+                        for ((((o, &bv), &d), &xv), &s) in
+                            o.iter_mut().zip(br).zip(dr).zip(xr).zip(&*buf)
+                        {
+                            *o = bv - (d * xv - s);
                         }
-                    }
-                }
-                for k in k0..k1 {
-                    if !tab[k].active {
-                        o[k] = 0.0;
                     }
                 }
             }
@@ -319,8 +363,7 @@ impl Level {
     /// One Gauss–Seidel half-sweep over the points of `color` (parity of the index sum).
     pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64) {
         let last = self.nd - 1;
-        let nl = self.shape[last];
-        let tab = &self.axes[last].tab;
+        let act = self.axes[last].active;
         let mut buf = [0.0; CHUNK];
         let mut outer_shape = self.shape;
         outer_shape[last] = 1;
@@ -330,17 +373,46 @@ impl Level {
             }
             let base: usize = (0..last).map(|d| outer[d] * self.strides[d]).sum();
             let parity = ((0..last).map(|d| outer[d]).sum::<usize>() + color) % 2;
-            for k0 in (0..nl).step_by(CHUNK) {
-                let k1 = (k0 + CHUNK).min(nl);
-                let start = k0 + (parity + 2 - k0 % 2) % 2;
-                self.row_off(x, outer, base, (k0, start, k1, 2), &mut buf);
-                for k in (start..k1).step_by(2) {
-                    if tab[k].active {
-                        let p = base + k;
-                        x[p] += omega * ((b[p] + buf[k - k0]) / self.dtot[p] - x[p]);
-                    }
+            let (terms, nt) = self.row_terms(outer, base);
+            // The first active point of this colour, then chunks of CHUNK / 2 points.
+            let first = act.0 + (parity + 2 - act.0 % 2) % 2;
+            for k0 in (first..act.1).step_by(CHUNK) {
+                let k1 = (k0 + CHUNK).min(act.1);
+                let buf = &mut buf[..(k1 - k0).div_ceil(2)];
+                self.row_off::<2>(x, (outer, base, &terms[..nt]), k0, buf);
+                let span = 2 * buf.len() - 1;
+                let xs = &mut x[base + k0..][..span];
+                let bs = &b[base + k0..][..span];
+                let ds = &self.dtot[base + k0..][..span];
+                for (j, &s) in buf.iter().enumerate() {
+                    let i = 2 * j;
+                    xs[i] += omega * ((bs[i] + s) / ds[i] - xs[i]);
                 }
             }
         });
     }
+}
+
+/// A transverse neighbour row in the stencil of a row: where its `x` values start, and its
+/// coefficient `c` (times the `beta[axis]` row starting at `field.1` when stored).
+#[derive(Clone, Copy, Debug, Default)]
+struct Term {
+    x: usize,
+    c: f64,
+    field: Option<(usize, usize)>,
+}
+
+/// At most 2 transverse axes, 2 neighbours each, 2 edge terms each.
+const MAX_TERMS: usize = 8;
+
+/// The points `j_lo..j_hi` among `k = start + j * step` (`j < count`) with `k` in `lo..hi`.
+fn point_range(
+    (lo, hi): (usize, usize),
+    start: usize,
+    step: usize,
+    count: usize,
+) -> (usize, usize) {
+    let first = |k: usize| k.saturating_sub(start).div_ceil(step).min(count);
+    let (j_lo, j_hi) = (first(lo), first(hi));
+    (j_lo, j_hi.max(j_lo))
 }

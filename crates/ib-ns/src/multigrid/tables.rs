@@ -82,6 +82,10 @@ pub(crate) struct Axis {
     /// Edge offset of a standard row: its lower edge is `i - eo`.
     pub eo: usize,
     pub tab: Vec<Entry>,
+    /// The standard rows `lo..hi` (contiguous by construction; empty when there are none).
+    pub standard: (usize, usize),
+    /// The active slots `lo..hi` (only boundary nodes can be inactive).
+    pub active: (usize, usize),
 }
 
 impl Axis {
@@ -117,6 +121,8 @@ impl Axis {
                 && e.nb[1].terms.as_slice() == [(i - eo + 1, 1.0)]
                 && e.diag.len == 2;
         }
+        let standard = contiguous(&tab, |e| e.standard);
+        let active = contiguous(&tab, |e| e.active);
         Self {
             centering: spec.centering,
             bc,
@@ -124,6 +130,8 @@ impl Axis {
             m,
             eo,
             tab,
+            standard,
+            active,
         }
     }
 
@@ -238,6 +246,17 @@ impl Axis {
             })
             .collect()
     }
+}
+
+/// The range `lo..hi` of the entries satisfying `pred`, which must be contiguous.
+fn contiguous(tab: &[Entry], pred: impl Fn(&Entry) -> bool) -> (usize, usize) {
+    let lo = tab.iter().position(&pred).unwrap_or(0);
+    let hi = tab.iter().rposition(&pred).map_or(0, |i| i + 1);
+    assert!(
+        tab[lo..hi].iter().all(pred),
+        "multigrid axis table: non-contiguous run"
+    );
+    (lo, hi)
 }
 
 /// The stencil row of slot `i` (see the module doc of `multigrid` for the closures).

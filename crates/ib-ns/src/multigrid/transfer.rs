@@ -16,6 +16,8 @@ pub(crate) struct Transfer {
     avg: Vec<Vec<[(usize, f64); 3]>>,
     /// Per axis, per coarse edge: the fine edges in series and their harmonic weights.
     series: Vec<Vec<[(usize, f64); 3]>>,
+    /// `prol` of the last axis padded to two terms (missing ones: weight 0 on a valid slot).
+    plast: Vec<[(usize, f64); 2]>,
 }
 
 /// Up to four `(flat offset, weight)` combinations over the axes before the last.
@@ -24,8 +26,23 @@ type Combos = ([(usize, f64); 4], usize);
 impl Transfer {
     pub fn new(fine: &[Axis], coarse: &[Axis], series: bool) -> Self {
         let nd = fine.len();
+        let prol: Vec<Vec<Terms>> = (0..nd).map(|d| fine[d].prolongation(&coarse[d])).collect();
+        let plast = prol[nd - 1]
+            .iter()
+            .map(|t| {
+                let mut p = [(0, 0.0); 2];
+                for (q, &term) in p.iter_mut().zip(t.as_slice()) {
+                    *q = term;
+                }
+                if t.len == 1 {
+                    p[1].0 = p[0].0;
+                }
+                p
+            })
+            .collect();
         Self {
-            prol: (0..nd).map(|d| fine[d].prolongation(&coarse[d])).collect(),
+            plast,
+            prol,
             avg: (0..nd).map(|d| fine[d].averaging(&coarse[d])).collect(),
             series: (0..nd)
                 .map(|d| fine[d].series_edges(&coarse[d], series))
@@ -57,7 +74,7 @@ impl Transfer {
         let last = fine.nd - 1;
         let nl = fine.shape[last];
         let scale = 0.5f64.powi(fine.nd as i32);
-        let pl = &self.prol[last];
+        let pl = &self.plast;
         let mut outer_shape = fine.shape;
         outer_shape[last] = 1;
         for_each_index(&outer_shape, fine.nd, |outer, _| {
@@ -66,11 +83,10 @@ impl Transfer {
             let rr = &rf[base..base + nl];
             for &(cb, w) in &cs[..nc] {
                 let row = &mut bc[cb..cb + coarse.shape[last]];
-                for k in 0..nl {
-                    let v = w * rr[k];
-                    for &(ci, wt) in pl[k].as_slice() {
-                        row[ci] += wt * v;
-                    }
+                for (&r, &[(c0, w0), (c1, w1)]) in rr.iter().zip(pl) {
+                    let v = w * r;
+                    row[c0] += w0 * v;
+                    row[c1] += w1 * v;
                 }
             }
         });
@@ -80,7 +96,7 @@ impl Transfer {
     pub fn prolong_add(&self, fine: &Level, coarse: &Level, xc: &[f64], xf: &mut [f64]) {
         let last = fine.nd - 1;
         let nl = fine.shape[last];
-        let pl = &self.prol[last];
+        let pl = &self.plast;
         let mut outer_shape = fine.shape;
         outer_shape[last] = 1;
         for_each_index(&outer_shape, fine.nd, |outer, _| {
@@ -89,12 +105,8 @@ impl Transfer {
             let xr = &mut xf[base..base + nl];
             for &(cb, w) in &cs[..nc] {
                 let row = &xc[cb..cb + coarse.shape[last]];
-                for k in 0..nl {
-                    let mut s = 0.0;
-                    for &(ci, wt) in pl[k].as_slice() {
-                        s += wt * row[ci];
-                    }
-                    xr[k] += w * s;
+                for (x, &[(c0, w0), (c1, w1)]) in xr.iter_mut().zip(pl) {
+                    *x += w * (w0 * row[c0] + w1 * row[c1]);
                 }
             }
         });
