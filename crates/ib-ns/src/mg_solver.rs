@@ -389,12 +389,17 @@ impl<const D: usize> FluidSolver<D> for MultigridSolver<D> {
     }
 }
 
-/// The faces of normal `d` on the two ends of axis `d`, with their sides (bounded axes only).
-fn boundary_sides<const D: usize>(grid: &Grid<D>, d: usize) -> Vec<(bool, Side, usize)> {
-    match grid.boundary(d) {
-        Boundary::Bounded { lower, upper } => vec![(false, lower, 0), (true, upper, grid.n()[d])],
-        _ => Vec::new(),
-    }
+/// The faces of normal `d` on the two ends of axis `d`, with their sides (bounded axes only):
+/// `(upper, side, face index along d)`.
+fn boundary_sides<const D: usize>(
+    grid: &Grid<D>,
+    d: usize,
+) -> impl Iterator<Item = (bool, Side, usize)> {
+    let ends = match grid.boundary(d) {
+        Boundary::Bounded { lower, upper } => Some([(false, lower, 0), (true, upper, grid.n()[d])]),
+        _ => None,
+    };
+    ends.into_iter().flatten()
 }
 
 /// Writes the prescribed normal velocity into the boundary faces of normal `d` (walls: 0,
