@@ -7,6 +7,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod plot;
 mod validate;
 
 use clap::{Parser, Subcommand};

@@ -8,6 +8,7 @@ use crate::initial::exact_velocity;
 use crate::mass::Mass;
 use crate::plan::{FluidSolverKind, Plan};
 use crate::simulation::{Body, Inflow, PointSource, Setup, Simulation};
+use crate::tracers::{Release, Tracers};
 use ib_grid::{Boundary, FaceVector, Grid, Side};
 use ib_ns::{FluidParams, FluidSolver, FluidState, MultigridSolver, PeriodicFftSolver};
 use ib_structure::PenaltyMass;
@@ -76,7 +77,7 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         FluidSolverKind::Multigrid => Box::new(MultigridSolver::new(&grid, params)?),
     };
     let nu = params.mu / params.rho;
-    let u = match case.initial_velocity {
+    let u = match &case.initial_velocity {
         InitialVelocity::Rest => FaceVector::zeros(&grid),
         init => FaceVector::from_fn(&grid, |x| {
             exact_velocity(init, nu, params.rho, x, 0.0).unwrap_or([0.0; D])
@@ -125,7 +126,25 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
             strength: s.strength,
         })
         .collect();
-    let tracers = case.tracers.iter().flat_map(tracer_points::<D>).collect();
+    let markers = case
+        .tracers
+        .iter()
+        .filter(|t| !matches!(t, TracerSpec::Bursts { .. }))
+        .flat_map(tracer_points::<D>)
+        .collect();
+    let releases = case
+        .tracers
+        .iter()
+        .filter_map(|t| match t {
+            TracerSpec::Bursts { first, every, .. } => Some(Release {
+                points: tracer_points::<D>(t),
+                first: first.get(),
+                every: every.get(),
+            }),
+            _ => None,
+        })
+        .collect();
+    let tracers = Tracers::new(markers, releases);
     let vector = |v: &[f64]| if v.is_empty() { [0.0; D] } else { arr(v) };
     let body_force = vector(&case.body_force);
     let gravity = vector(&case.gravity);
@@ -278,7 +297,10 @@ fn lift<const E: usize, const D: usize>(s: Shape<E>) -> Shape<D> {
 
 fn tracer_points<const D: usize>(t: &TracerSpec) -> Vec<[f64; D]> {
     match t {
-        TracerSpec::Line { start, end, points } => {
+        TracerSpec::Line { start, end, points }
+        | TracerSpec::Bursts {
+            start, end, points, ..
+        } => {
             let n = (*points).max(1);
             (0..n)
                 .map(|k| {

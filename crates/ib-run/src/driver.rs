@@ -114,9 +114,20 @@ pub fn run_case(
 
 /// Runs a built simulation to the end of its plan.
 pub fn run_built<const D: usize>(
+    sim: Simulation<D>,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+) -> Result<RunSummary, RunError> {
+    run_built_with(sim, opts, obs, |_| {})
+}
+
+/// [`run_built`], calling `each` with the simulation after every step (before that step's
+/// output is written): for measurements a validation takes during the run.
+pub fn run_built_with<const D: usize>(
     mut sim: Simulation<D>,
     opts: &RunOptions,
     obs: &mut dyn Observer,
+    mut each: impl FnMut(&Simulation<D>),
 ) -> Result<RunSummary, RunError> {
     let dir = &opts.out_dir;
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
@@ -141,6 +152,7 @@ pub fn run_built<const D: usize>(
             });
         }
         obs.stepped(sim.step_index(), sim.time());
+        each(&sim);
         let k = sim.step_index();
         if k % plan.output_interval == 0 || k == plan.steps {
             out.write(&sim)?;

@@ -25,9 +25,12 @@ pub mod mass;
 pub mod output;
 pub mod plan;
 mod simulation;
+pub mod tracers;
 
 pub use build::{BuildError, build};
-pub use driver::{Observer, RunError, RunOptions, RunSummary, Silent, run_built, run_case};
+pub use driver::{
+    Observer, RunError, RunOptions, RunSummary, Silent, run_built, run_built_with, run_case,
+};
 pub use initial::exact_velocity;
 pub use plan::Plan;
 pub use simulation::{Body, Inflow, PointSource, Setup, Simulation, StageCounts, StepError};

@@ -63,6 +63,8 @@ pub struct Plan {
     pub sources: usize,
     /// Number of tracer markers (0: no tracer interpolation).
     pub tracers: usize,
+    /// Markers released per burst, summed over the `Bursts` tracer specs (0: none).
+    pub tracer_bursts: usize,
     /// Whether a uniform body force acts.
     pub body_force: bool,
     /// Number of time steps.
@@ -102,7 +104,16 @@ impl Plan {
             .iter()
             .map(|t| match t {
                 crate::case::TracerSpec::Line { points, .. } => *points,
+                crate::case::TracerSpec::Bursts { .. } => 0,
                 crate::case::TracerSpec::Lattice { counts, .. } => counts.iter().product(),
+            })
+            .sum();
+        let tracer_bursts = case
+            .tracers
+            .iter()
+            .map(|t| match t {
+                crate::case::TracerSpec::Bursts { points, .. } => *points,
+                _ => 0,
             })
             .sum();
         let d = case.dimension();
@@ -153,6 +164,7 @@ impl Plan {
             spread_mass,
             sources: case.sources.len(),
             tracers,
+            tracer_bursts,
             body_force: case.body_force.iter().any(|v| *v != 0.0),
             steps: case.steps(),
             output_interval: case.output.interval.max(1),
@@ -230,10 +242,10 @@ impl fmt::Display for Plan {
         writeln!(
             f,
             "  tracers        {}",
-            if self.tracers > 0 {
-                format!("{} markers", self.tracers)
-            } else {
-                "skipped".into()
+            match (self.tracers, self.tracer_bursts) {
+                (0, 0) => "skipped".into(),
+                (n, 0) => format!("{n} markers"),
+                (n, b) => format!("{n} markers, bursts of {b} (dropped at outflow sides)"),
             }
         )?;
         writeln!(f, "  body force     {}", on(self.body_force))?;

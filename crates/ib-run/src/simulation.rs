@@ -19,13 +19,13 @@
 //! feels the uniform body force `-(sum M) g / V` (the mean pressure gradient that supports the
 //! suspension), so total momentum is conserved. With walls the walls carry the weight.
 //!
-//! Tracer markers move by the same midpoint rule with no force; near a bounded side they move
-//! with the velocity interpolated at the nearest point that keeps the clearance. Only the stages in the
+//! Tracer markers ([`crate::tracers`]) move by the same midpoint rule with no force. Only the stages in the
 //! [`Plan`] run; [`StageCounts`] records how often each ran, so a test can prove that a
 //! skipped stage never does.
 
 use crate::mass::Mass;
 use crate::plan::Plan;
+use crate::tracers::Tracers;
 use ib_delta::{KernelKind, interpolate_vector, spread_cell, spread_face, spread_vector};
 use ib_grid::{CellField, FaceVector, Grid};
 use ib_ns::{FluidError, FluidSolver, FluidState, Forcing, StepInfo};
@@ -146,9 +146,6 @@ struct Workspace<const D: usize> {
     u_old: FaceVector<D>,
     source: Option<CellField<D>>,
     density: Option<FaceVector<D>>,
-    tracer_half: Vec<[f64; D]>,
-    tracer_clamped: Vec<[f64; D]>,
-    tracer_vel: Vec<[f64; D]>,
 }
 
 /// A running simulation: grid, fluid, bodies, tracers, sources and the clock.
@@ -159,7 +156,7 @@ pub struct Simulation<const D: usize> {
     solver: Box<dyn FluidSolver<D>>,
     fluid: FluidState<D>,
     bodies: Vec<Body<D>>,
-    tracers: Vec<[f64; D]>,
+    tracers: Tracers<D>,
     sources: Vec<PointSource<D>>,
     body_force: [f64; D],
     gravity: [f64; D],
@@ -189,8 +186,8 @@ pub struct Setup<const D: usize> {
     pub fluid: FluidState<D>,
     /// Structures, with their excess mass.
     pub bodies: Vec<Body<D>>,
-    /// Tracer markers.
-    pub tracers: Vec<[f64; D]>,
+    /// Tracer markers and their releases.
+    pub tracers: Tracers<D>,
     /// Point sources.
     pub sources: Vec<PointSource<D>>,
     /// Uniform body force density.
@@ -223,9 +220,6 @@ impl<const D: usize> Simulation<D> {
             u_old: FaceVector::zeros(&s.grid),
             source: (!s.sources.is_empty()).then(|| CellField::zeros(&s.grid)),
             density: s.plan.spread_mass.then(|| FaceVector::zeros(&s.grid)),
-            tracer_half: s.tracers.clone(),
-            tracer_clamped: s.tracers.clone(),
-            tracer_vel: vec![[0.0; D]; s.tracers.len()],
         };
         let boundary_velocity =
             (!s.inflow.is_empty()).then(|| ib_ns::BoundaryVelocity::zeros(&s.grid));
@@ -295,7 +289,12 @@ impl<const D: usize> Simulation<D> {
 
     /// Tracer marker positions.
     pub fn tracers(&self) -> &[[f64; D]] {
-        &self.tracers
+        self.tracers.positions()
+    }
+
+    /// Number of tracer markers dropped so far at outflow sides.
+    pub fn tracers_dropped(&self) -> usize {
+        self.tracers.dropped()
     }
 
     /// Current time.
@@ -354,7 +353,7 @@ impl<const D: usize> Simulation<D> {
         let grid = &self.grid;
         let kernel = self.kernel;
         // 1. Half step of the Lagrangian points with J(X^n) u^n.
-        let moving = !self.bodies.is_empty() || !self.tracers.is_empty();
+        let moving = !self.bodies.is_empty() || !self.tracers.is_idle();
         let bounded = !grid.is_periodic();
         if moving {
             let _s = tracing::trace_span!("interpolate_n").entered();
@@ -368,18 +367,7 @@ impl<const D: usize> Simulation<D> {
                     check_clearance(grid, kernel, b, &b.half, self.step)?;
                 }
             }
-            if !self.tracers.is_empty() {
-                let w = &mut self.work;
-                clamp_into(grid, kernel, &self.tracers, &mut w.tracer_clamped);
-                let u = &self.fluid.u;
-                interpolate_vector(kernel, grid, u, &w.tracer_clamped, &mut w.tracer_vel);
-                advance(
-                    &mut self.work.tracer_half,
-                    &self.tracers,
-                    &self.work.tracer_vel,
-                    0.5 * dt,
-                );
-            }
+            self.tracers.half_step(grid, kernel, &self.fluid.u, dt);
             self.counts.interpolate += 1;
         }
         // 2. Forces at the half step, spread to the grid.
@@ -467,13 +455,7 @@ impl<const D: usize> Simulation<D> {
         // 5. Full step of the points with J(X^{n+1/2}) (u^n + u^{n+1})/2.
         if moving {
             let _s = tracing::trace_span!("interpolate_half").entered();
-            let Workspace {
-                u_old,
-                tracer_half,
-                tracer_clamped,
-                tracer_vel,
-                ..
-            } = &mut self.work;
+            let u_old = &mut self.work.u_old;
             average_into(u_old, &self.fluid.u);
             let u_mid: &FaceVector<D> = u_old;
             for b in &mut self.bodies {
@@ -484,15 +466,8 @@ impl<const D: usize> Simulation<D> {
                     }
                 }
             }
-            if !self.tracers.is_empty() {
-                clamp_into(grid, kernel, tracer_half, tracer_clamped);
-                interpolate_vector(kernel, grid, u_mid, tracer_clamped, tracer_vel);
-                for (x, v) in self.tracers.iter_mut().zip(tracer_vel.iter()) {
-                    for d in 0..D {
-                        x[d] += dt * v[d];
-                    }
-                }
-            }
+            let t_end = (self.step + 1) as f64 * dt;
+            self.tracers.full_step(grid, kernel, u_mid, dt, t_end);
             self.counts.interpolate += 1;
         }
         self.step += 1;
@@ -514,6 +489,7 @@ impl<const D: usize> Simulation<D> {
         }
         if let Some(point) = self
             .tracers
+            .positions()
             .iter()
             .position(|x| x.iter().any(|v| !v.is_finite()))
         {
@@ -546,26 +522,6 @@ fn check_clearance<const D: usize>(
         step,
         source,
     })
-}
-
-/// Copies `x` into `out`, moving each point along the bounded axes into the region where the
-/// kernel keeps its clearance (`W/2` cells from each side); periodic axes are left alone.
-fn clamp_into<const D: usize>(
-    grid: &Grid<D>,
-    kernel: KernelKind,
-    x: &[[f64; D]],
-    out: &mut [[f64; D]],
-) {
-    let margin = 0.5 * kernel.width() as f64 * grid.h();
-    let (lo, len) = (grid.origin(), grid.lengths());
-    for (o, x) in out.iter_mut().zip(x) {
-        *o = *x;
-        for d in 0..D {
-            if !grid.boundary(d).is_periodic() {
-                o[d] = x[d].clamp(lo[d] + margin, lo[d] + len[d] - margin);
-            }
-        }
-    }
 }
 
 /// `out = x + a v`, point by point.

@@ -4,8 +4,11 @@
 
 mod channels;
 mod falling_disk;
+mod filament;
+mod flag;
 mod membrane;
 mod metric;
+mod oscillation;
 mod pressurized_circle;
 mod sphere;
 mod taylor_green;
@@ -64,6 +67,16 @@ const VALIDATIONS: &[Validation] = &[
         name: "falling_disk_2d",
         about: "heavy disk falling in a box: terminal velocity, spread vs penalty mass",
         run: falling_disk::run,
+    },
+    Validation {
+        name: "filament",
+        about: "flapping filament in a soap film: flapping needs mass, ~50 Hz, bistability",
+        run: filament::run,
+    },
+    Validation {
+        name: "flag_uniform_flow",
+        about: "flag in a uniform stream (Huang, Shin & Sung 2007): Strouhal number and amplitude",
+        run: flag::run,
     },
 ];
 

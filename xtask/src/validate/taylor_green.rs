@@ -22,7 +22,7 @@ fn run<const D: usize>(name: &str, grids: &[usize], quick: bool) -> anyhow::Resu
         let grid = sim.grid().clone();
         let nu = case.fluid.viscosity.get() / case.fluid.density.get();
         let (rho, t) = (case.fluid.density.get(), sim.time());
-        let init = case.initial_velocity;
+        let init = &case.initial_velocity;
         let err = face_l2_error(&grid, &sim.fluid().u, |x| {
             ib::run::exact_velocity(init, nu, rho, x, t).expect("a flow with an exact solution")
         });

@@ -189,7 +189,7 @@ pub struct TimeSpec {
 }
 
 /// Initial fluid velocity.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
 pub enum InitialVelocity {
     /// Fluid at rest.
     #[default]
@@ -200,6 +200,9 @@ pub enum InitialVelocity {
     /// The 3D Arnold–Beltrami–Childress flow with a = b = c = 1 (an exact Navier–Stokes
     /// solution, `ib_ns::exact::AbcFlow`); the box must be `[0, 2 pi]^3`.
     Abc,
+    /// A uniform velocity, one entry per axis (a film already flowing at its terminal speed,
+    /// say). Its component normal to a wall must be 0.
+    Uniform(Vec<f64>),
 }
 
 /// An immersed structure: a shape that places the points and the force models acting on them.
@@ -371,6 +374,22 @@ pub enum TracerSpec {
         end: Vec<f64>,
         /// Number of markers (at least 2).
         points: usize,
+    },
+    /// Bursts of `points` markers evenly spaced on the segment from `start` to `end`, released
+    /// at `first`, `first + every`, `first + 2 every`, ... (hydrogen-bubble visualization).
+    /// Markers that reach an outflow side leave the domain and are dropped.
+    Bursts {
+        /// First marker of a burst.
+        start: Vec<f64>,
+        /// Last marker of a burst.
+        end: Vec<f64>,
+        /// Markers per burst (at least 2).
+        points: usize,
+        /// Time of the first burst; left out: 0.
+        #[serde(default)]
+        first: NonNegative,
+        /// Time between two bursts.
+        every: Positive,
     },
     /// A lattice of markers filling the box from `lower` to `upper`, `counts` per axis.
     Lattice {

@@ -1,6 +1,7 @@
 //! Checks across fields of a parsed case: dimensions, domain, kernel support, names, indices.
 
-use super::schema::{Case, ForceSpec, InitialVelocity, ShapeSpec, TracerSpec};
+use super::schema::{Case, ForceSpec, InitialVelocity, ShapeSpec, SideSpec, TracerSpec};
+use super::validate_flow::sides;
 
 /// One problem found in a case: the field path, a text to find it by in the source, and why.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,8 +90,13 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             ));
         }
     }
-    let flow_dim = match case.initial_velocity {
+    let flow_dim = match &case.initial_velocity {
         InitialVelocity::Rest => None,
+        InitialVelocity::Uniform(v) => {
+            len("initial_velocity".into(), "initial_velocity", v)?;
+            check_uniform_velocity(case, v)?;
+            None
+        }
         InitialVelocity::TaylorGreen => Some(2),
         InitialVelocity::Abc => Some(3),
     };
@@ -307,7 +313,9 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
     }
     for (i, t) in case.tracers.iter().enumerate() {
         let (a, b) = match t {
-            TracerSpec::Line { start, end, .. } => (start, end),
+            TracerSpec::Line { start, end, .. } | TracerSpec::Bursts { start, end, .. } => {
+                (start, end)
+            }
             TracerSpec::Lattice { lower, upper, .. } => (lower, upper),
         };
         len(format!("tracers[{i}]"), "tracers", a)?;
@@ -326,6 +334,21 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                 format!("tracers[{i}].counts"),
                 "counts",
                 format!("value {counts:?} must have {d} positive entries"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A uniform initial velocity may not flow through a wall.
+fn check_uniform_velocity(case: &Case, v: &[f64]) -> Result<(), Problem> {
+    let wall = |s: SideSpec| matches!(s, SideSpec::NoSlip | SideSpec::FreeSlip);
+    for (a, &c) in v.iter().enumerate() {
+        if c != 0.0 && sides(case, a).is_some_and(|(l, u)| wall(l) || wall(u)) {
+            return Err(problem(
+                format!("initial_velocity[{a}]"),
+                "initial_velocity",
+                format!("value {c} flows through a wall of axis {a}; it must be 0"),
             ));
         }
     }
