@@ -10,12 +10,21 @@
 use crate::error::FluidError;
 use crate::multigrid::{
     AxisBc, AxisSpec, Centering, Coefficient, Coefficients, Multigrid, MultigridError,
-    MultigridParams, SideBc, SolveError, SolveParams, solve_bicgstab, solve_cg,
+    MultigridParams, Preconditioner, SideBc, SolveError, SolveParams, solve_bicgstab_with,
+    solve_cg_with,
 };
 use ib_grid::{Boundary, Grid, Side};
 
 /// Iteration cap of one Krylov solve.
 const MAX_ITERATIONS: usize = 200;
+
+/// Jacobi preconditioning is chosen when the Gershgorin bound `q` of the Jacobi iteration
+/// matrix is at most this. Then the Jacobi-preconditioned condition number is at most
+/// `(1 + q) / (1 - q) = 3` and CG reaches 1e-10 in about 18 iterations of one operator
+/// application each, cheaper than two V-cycle iterations (a V-cycle costs about 30 operator
+/// applications); for the small `mu dt / (rho h^2)` of typical runs `q` is far smaller and a
+/// handful of iterations suffice.
+const JACOBI_BOUND: f64 = 0.5;
 
 /// Which solve, for error messages.
 #[derive(Clone, Copy, Debug)]
@@ -40,10 +49,16 @@ impl SolveKind {
 /// One multigrid-preconditioned elliptic problem.
 pub(crate) struct Elliptic<const D: usize> {
     mg: Multigrid<D>,
+    /// Grid spacing.
+    h: f64,
     /// The diagonal coefficient when uniform (for `apply_laplacian`).
     diag_uniform: Option<f64>,
     /// A copy of the diagonal field when it is not uniform.
     diag_field: Vec<f64>,
+    /// The uniform `beta` last set (`None`: a field, or never set).
+    beta_uniform: Option<f64>,
+    /// Jacobi preconditioning instead of the V-cycle (see [`JACOBI_BOUND`]).
+    jacobi: bool,
 }
 
 fn mg_error(e: MultigridError) -> FluidError {
@@ -60,8 +75,11 @@ impl<const D: usize> Elliptic<D> {
             .map_err(mg_error)?;
         Ok(Self {
             mg,
+            h: grid.h(),
             diag_uniform: Some(1.0),
             diag_field: Vec::new(),
+            beta_uniform: Some(1.0),
+            jacobi: false,
         })
     }
 
@@ -103,24 +121,50 @@ impl<const D: usize> Elliptic<D> {
         Ok(e)
     }
 
+    /// The Gershgorin bound of the Jacobi iteration matrix for a uniform `beta = b` and a
+    /// diagonal at least `a_min`: every row's off-diagonal sum is at most `S = 2 D b / h^2`
+    /// and at most its own `beta` part of the diagonal (interior rows, the quadratic and the
+    /// node closures alike), so `q <= S / (a_min + S)`.
+    fn jacobi_for(&self, a_min: f64) -> bool {
+        let h = self.h;
+        match self.beta_uniform {
+            Some(b) => {
+                let s = 2.0 * D as f64 * b / (h * h);
+                a_min > 0.0 && s <= JACOBI_BOUND / (1.0 - JACOBI_BOUND) * a_min
+            }
+            None => false,
+        }
+    }
+
     pub(crate) fn set_diag_uniform(&mut self, a: f64) {
         self.mg
             .update_diag(Coefficient::Uniform(a))
             .expect("a uniform non-negative diagonal is valid");
         self.diag_uniform = Some(a);
+        self.jacobi = self.jacobi_for(a);
     }
 
+    /// Sets a positive diagonal field; when the operator is then diagonally dominant enough
+    /// for Jacobi preconditioning, only the finest level is updated (no re-coarsening).
     pub(crate) fn set_diag_field(&mut self, a: &[f64]) {
-        self.mg
-            .update_diag(Coefficient::Field(a))
-            .expect("the diagonal field is checked positive by the solver");
+        let a_min = a.iter().copied().fold(f64::INFINITY, f64::min);
+        self.jacobi = self.jacobi_for(a_min);
+        let c = Coefficient::Field(a);
+        let r = if self.jacobi {
+            self.mg.update_diag_finest(c)
+        } else {
+            self.mg.update_diag(c)
+        };
+        r.expect("the diagonal field is checked positive by the solver");
         self.diag_uniform = None;
         self.diag_field.clear();
         self.diag_field.extend_from_slice(a);
     }
 
+    /// Sets a uniform `beta` (skipped when unchanged). Call before the diagonal: the choice
+    /// of preconditioner is made when the diagonal is set.
     pub(crate) fn set_beta_uniform(&mut self, b: f64) {
-        if b <= 0.0 {
+        if b <= 0.0 || self.beta_uniform == Some(b) {
             return; // mu = 0: the Helmholtz operator is not used.
         }
         for axis in 0..D {
@@ -128,12 +172,15 @@ impl<const D: usize> Elliptic<D> {
                 .update_beta(axis, Coefficient::Uniform(b))
                 .expect("a uniform positive beta is valid");
         }
+        self.beta_uniform = Some(b);
     }
 
     pub(crate) fn set_beta_field(&mut self, axis: usize, b: &[f64]) {
         self.mg
             .update_beta(axis, Coefficient::Field(b))
             .expect("1/rho is positive where the density was checked");
+        self.beta_uniform = None;
+        self.jacobi = false;
     }
 
     /// `out = c L x` with the homogeneous closures, where the operator's `beta` is `c`:
@@ -162,7 +209,7 @@ impl<const D: usize> Elliptic<D> {
     /// Solves `A x = b` to relative residual `tol` from the initial guess in `x`; returns the
     /// iteration count.
     pub(crate) fn solve(
-        &self,
+        &mut self,
         b: &[f64],
         x: &mut [f64],
         tol: f64,
@@ -178,10 +225,16 @@ impl<const D: usize> Elliptic<D> {
             rel_tolerance: tol,
             max_iterations: MAX_ITERATIONS,
         };
-        let result = if self.mg.is_symmetric() {
-            solve_cg(&self.mg, b, x, &params)
+        let pc = if self.jacobi {
+            Preconditioner::Jacobi
         } else {
-            solve_bicgstab(&self.mg, b, x, &params)
+            self.mg.refresh_coarse().map_err(mg_error)?;
+            Preconditioner::VCycle
+        };
+        let result = if self.mg.is_symmetric() {
+            solve_cg_with(&self.mg, b, x, &params, pc)
+        } else {
+            solve_bicgstab_with(&self.mg, b, x, &params, pc)
         };
         match result {
             Ok(info) => Ok(info.iterations),

@@ -124,8 +124,8 @@ impl<const D: usize> MultigridSolver<D> {
         match density {
             None => {
                 for v in &mut self.velocity {
-                    v.set_diag_uniform(rho / dt + 0.5 * drag);
                     v.set_beta_uniform(0.5 * mu);
+                    v.set_diag_uniform(rho / dt + 0.5 * drag);
                 }
                 self.pressure.set_diag_uniform(0.0);
                 self.pressure.set_beta_uniform(1.0 / rho);
@@ -139,8 +139,8 @@ impl<const D: usize> MultigridSolver<D> {
                         *a = r / dt + 0.5 * drag;
                         *b = 1.0 / r;
                     }
-                    self.velocity[d].set_diag_field(diag);
                     self.velocity[d].set_beta_uniform(0.5 * mu);
+                    self.velocity[d].set_diag_field(diag);
                     self.pressure.set_beta_field(d, beta);
                 }
                 self.pressure.set_diag_uniform(0.0);

@@ -41,6 +41,9 @@ pub struct Multigrid<const D: usize> {
     pub(crate) symmetric: bool,
     /// Flat indices of the inactive slots (Node + Dirichlet boundary nodes).
     pub(crate) inactive: Vec<usize>,
+    /// True after [`Multigrid::update_diag_finest`]: the coarse levels and the coarsest
+    /// factorization do not match the fine coefficients, so the V-cycle must not run.
+    pub(crate) coarse_stale: bool,
 }
 
 impl<const D: usize> std::fmt::Debug for Multigrid<D> {
@@ -244,6 +247,7 @@ impl<const D: usize> Multigrid<D> {
             params: *params,
             singular,
             symmetric,
+            coarse_stale: false,
         };
         let kw = super::krylov::KrylovWork::new(&mg);
         mg.krylov = Mutex::new(kw);
@@ -370,6 +374,10 @@ impl<const D: usize> Multigrid<D> {
     pub fn vcycle(&self, b: &[f64], x: &mut [f64]) {
         self.check_len(b, "b");
         self.check_len(x, "x");
+        assert!(
+            !self.coarse_stale,
+            "V-cycle on a hierarchy whose coarse levels are stale (update_diag_finest)"
+        );
         let mut w = self.work.lock().unwrap_or_else(|e| e.into_inner());
         self.cycle(0, b, x, &mut w);
     }
@@ -472,7 +480,47 @@ impl<const D: usize> Multigrid<D> {
         self.recoarsen(false, which)
     }
 
+    /// Replaces `diag` on the finest level only, for a solve that uses the fine operator
+    /// alone (Jacobi preconditioning): the coarse levels and the coarsest factorization are
+    /// left stale until [`Multigrid::refresh_coarse`] (the V-cycle panics meanwhile).
+    /// `diag` must be positive somewhere or a Dirichlet side present (never singular).
+    pub(crate) fn update_diag_finest(
+        &mut self,
+        diag: Coefficient<'_>,
+    ) -> Result<(), MultigridError> {
+        let d = check_coef(&diag, self.len(), "diag", false)?;
+        store(&mut self.levels[0].diag, d);
+        self.levels[0].update_dtot();
+        self.coarse_stale = true;
+        Ok(())
+    }
+
+    /// Recomputes the coarse levels after [`Multigrid::update_diag_finest`] (nothing to do
+    /// otherwise).
+    pub(crate) fn refresh_coarse(&mut self) -> Result<(), MultigridError> {
+        if self.coarse_stale {
+            self.recoarsen(true, [true; 3])?;
+        }
+        Ok(())
+    }
+
+    /// Gershgorin bound on the Jacobi iteration matrix of the fine operator:
+    /// `max_i sum_{j != i} |A_ij| / A_ii` over the unknowns. Below 1 the operator is strictly
+    /// diagonally dominant and Jacobi-preconditioned Krylov methods converge at a rate set by
+    /// this number alone, independent of `h`.
+    pub fn jacobi_bound(&self) -> f64 {
+        let l = &self.levels[0];
+        let mut q = 0.0f64;
+        for_each_index(&l.shape, D, |idx, p| {
+            let mut s = 0.0;
+            l.offdiag_at(idx, |_, w| s += w.abs());
+            q = q.max(s / l.dtot[p]);
+        });
+        q
+    }
+
     fn recoarsen(&mut self, diag: bool, beta: [bool; 3]) -> Result<(), MultigridError> {
+        self.coarse_stale = false;
         self.levels[0].update_dtot();
         for l in 1..self.levels.len() {
             let (fine, coarse) = self.levels.split_at_mut(l);

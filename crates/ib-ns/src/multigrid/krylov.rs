@@ -129,6 +129,55 @@ impl<const D: usize> LinOp<f64> for VCycle<'_, D> {
 
 impl<const D: usize> Precond<f64> for VCycle<'_, D> {}
 
+/// Jacobi (diagonal) preconditioning with the fine operator's diagonal: `z = r / A_ii`.
+/// Symmetric positive definite; uses only the finest level.
+#[derive(Clone, Copy, Debug)]
+pub struct Jacobi<'a, const D: usize>(pub &'a Multigrid<D>);
+
+impl<const D: usize> LinOp<f64> for Jacobi<'_, D> {
+    fn apply_scratch(&self, _rhs_ncols: usize, _par: Par) -> StackReq {
+        StackReq::EMPTY
+    }
+    fn nrows(&self) -> usize {
+        self.0.len()
+    }
+    fn ncols(&self) -> usize {
+        self.0.len()
+    }
+    fn apply(&self, out: MatMut<'_, f64>, rhs: MatRef<'_, f64>, _par: Par, _: &mut MemStack) {
+        let dinv = &self.0.levels[0].dinv;
+        for_columns(out, rhs, |r, z| {
+            for ((z, &r), &d) in z.iter_mut().zip(r).zip(dinv) {
+                *z = r * d;
+            }
+            for &p in &self.0.inactive {
+                z[p] = 0.0;
+            }
+            if self.0.singular {
+                remove_mean(z);
+            }
+        });
+    }
+    fn conj_apply(&self, out: MatMut<'_, f64>, rhs: MatRef<'_, f64>, par: Par, s: &mut MemStack) {
+        LinOp::apply(self, out, rhs, par, s);
+    }
+}
+
+impl<const D: usize> Precond<f64> for Jacobi<'_, D> {}
+
+/// The preconditioner of a Krylov solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Preconditioner {
+    /// One multigrid V-cycle from zero ([`VCycle`]): iteration counts independent of `h`.
+    #[default]
+    VCycle,
+    /// The fine diagonal ([`Jacobi`]): far cheaper per iteration, and enough when the
+    /// operator is strongly diagonally dominant ([`Multigrid::jacobi_bound`] well below 1, as
+    /// for a Helmholtz operator with `mu dt / (rho h^2)` small).
+    Jacobi,
+}
+
 /// Parameters of a Krylov solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -200,6 +249,26 @@ enum Method {
     Bicgstab,
 }
 
+/// Dispatches a call generic over the preconditioner on `$pc`, binding it to `$name`.
+macro_rules! with_precond {
+    ($mg:expr, $pc:expr, $name:ident => $body:expr) => {
+        match $pc {
+            Preconditioner::VCycle => {
+                assert!(
+                    !$mg.coarse_stale,
+                    "V-cycle on a hierarchy whose coarse levels are stale"
+                );
+                let $name = $mg.preconditioner();
+                $body
+            }
+            Preconditioner::Jacobi => {
+                let $name = Jacobi($mg);
+                $body
+            }
+        }
+    };
+}
+
 #[track_caller]
 fn solve<const D: usize>(
     mg: &Multigrid<D>,
@@ -207,6 +276,7 @@ fn solve<const D: usize>(
     x: &mut [f64],
     params: &SolveParams,
     method: Method,
+    pc: Preconditioner,
 ) -> Result<SolveInfo, SolveError> {
     assert!(
         b.len() == mg.len() && x.len() == mg.len(),
@@ -253,16 +323,16 @@ fn solve<const D: usize>(
                 max_iters: params.max_iterations,
                 ..Default::default()
             };
-            let r = conjugate_gradient(
+            let r = with_precond!(mg, pc, m => conjugate_gradient(
                 out,
-                mg.preconditioner(),
+                m,
                 mg,
                 rhs,
                 p,
                 |_| {},
                 Par::Seq,
                 stack,
-            );
+            ));
             r.map(|i| (i.iter_count, i.rel_residual))
                 .map_err(|e| match e {
                     CgError::NonPositiveDefiniteOperator => {
@@ -286,17 +356,17 @@ fn solve<const D: usize>(
                 max_iters: params.max_iterations,
                 ..Default::default()
             };
-            let r = bicgstab(
+            let r = with_precond!(mg, pc, m => bicgstab(
                 out,
                 IdentityPrecond { dim: n },
-                mg.preconditioner(),
+                m,
                 mg,
                 rhs,
                 p,
                 |_| {},
                 Par::Seq,
                 stack,
-            );
+            ));
             r.map(|i| (i.iter_count, i.rel_residual))
                 .map_err(|e| match e {
                     BicgError::NoConvergence { rel_residual, .. } => SolveError::NotConverged {
@@ -337,7 +407,26 @@ pub fn solve_cg<const D: usize>(
     x: &mut [f64],
     params: &SolveParams,
 ) -> Result<SolveInfo, SolveError> {
-    solve(mg, b, x, params, Method::Cg)
+    solve(mg, b, x, params, Method::Cg, Preconditioner::VCycle)
+}
+
+/// [`solve_cg`] with a chosen preconditioner ([`Preconditioner::Jacobi`] needs only the
+/// fine level).
+///
+/// # Errors
+/// As [`solve_cg`].
+///
+/// # Panics
+/// As [`solve_cg`].
+#[track_caller]
+pub fn solve_cg_with<const D: usize>(
+    mg: &Multigrid<D>,
+    b: &[f64],
+    x: &mut [f64],
+    params: &SolveParams,
+    preconditioner: Preconditioner,
+) -> Result<SolveInfo, SolveError> {
+    solve(mg, b, x, params, Method::Cg, preconditioner)
 }
 
 /// Solves `A x = b` by BiCGStab right-preconditioned with one V-cycle, starting from `x`
@@ -356,5 +445,23 @@ pub fn solve_bicgstab<const D: usize>(
     x: &mut [f64],
     params: &SolveParams,
 ) -> Result<SolveInfo, SolveError> {
-    solve(mg, b, x, params, Method::Bicgstab)
+    solve(mg, b, x, params, Method::Bicgstab, Preconditioner::VCycle)
+}
+
+/// [`solve_bicgstab`] with a chosen preconditioner (right preconditioning).
+///
+/// # Errors
+/// As [`solve_bicgstab`].
+///
+/// # Panics
+/// As [`solve_bicgstab`].
+#[track_caller]
+pub fn solve_bicgstab_with<const D: usize>(
+    mg: &Multigrid<D>,
+    b: &[f64],
+    x: &mut [f64],
+    params: &SolveParams,
+    preconditioner: Preconditioner,
+) -> Result<SolveInfo, SolveError> {
+    solve(mg, b, x, params, Method::Bicgstab, preconditioner)
 }

@@ -69,6 +69,8 @@ pub(crate) struct Level {
     pub beta: Vec<Coef>,
     /// Full diagonal of the operator (1 on inactive slots).
     pub dtot: Vec<f64>,
+    /// `1 / dtot` (the smoother multiplies by it).
+    pub dinv: Vec<f64>,
 }
 
 impl Level {
@@ -98,6 +100,7 @@ impl Level {
             diag,
             beta,
             dtot: vec![0.0; len],
+            dinv: vec![0.0; len],
         };
         lev.update_dtot();
         lev
@@ -139,6 +142,9 @@ impl Level {
                 1.0
             };
         });
+        for (i, d) in self.dinv.iter_mut().zip(&dtot) {
+            *i = 1.0 / d;
+        }
         self.dtot = dtot;
     }
 
@@ -360,7 +366,13 @@ impl Level {
         });
     }
 
-    /// One Gauss–Seidel half-sweep over the points of `color` (parity of the index sum).
+    /// One Gauss–Seidel half-sweep over the points of `color` (parity of the index sum),
+    /// over-relaxed by `omega`.
+    ///
+    /// The off-diagonal sums are computed for every point of a chunk of the row (a stride-1
+    /// loop the compiler vectorizes), then only the points of `color` are updated: cheaper
+    /// than a stride-2 gather, and the same arithmetic point by point (the points of the other
+    /// colour are read, not written, in a half-sweep).
     pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64) {
         let last = self.nd - 1;
         let act = self.axes[last].active;
@@ -374,19 +386,17 @@ impl Level {
             let base: usize = (0..last).map(|d| outer[d] * self.strides[d]).sum();
             let parity = ((0..last).map(|d| outer[d]).sum::<usize>() + color) % 2;
             let (terms, nt) = self.row_terms(outer, base);
-            // The first active point of this colour, then chunks of CHUNK / 2 points.
-            let first = act.0 + (parity + 2 - act.0 % 2) % 2;
-            for k0 in (first..act.1).step_by(CHUNK) {
+            for k0 in (act.0..act.1).step_by(CHUNK) {
                 let k1 = (k0 + CHUNK).min(act.1);
-                let buf = &mut buf[..(k1 - k0).div_ceil(2)];
-                self.row_off::<2>(x, (outer, base, &terms[..nt]), k0, buf);
-                let span = 2 * buf.len() - 1;
-                let xs = &mut x[base + k0..][..span];
-                let bs = &b[base + k0..][..span];
-                let ds = &self.dtot[base + k0..][..span];
-                for (j, &s) in buf.iter().enumerate() {
-                    let i = 2 * j;
-                    xs[i] += omega * ((bs[i] + s) / ds[i] - xs[i]);
+                let buf = &mut buf[..k1 - k0];
+                self.row_off::<1>(x, (outer, base, &terms[..nt]), k0, buf);
+                // The first point of this colour in the chunk.
+                let first = (parity + 2 - k0 % 2) % 2;
+                let xs = &mut x[base + k0..base + k1];
+                let bs = &b[base + k0..base + k1];
+                let ds = &self.dinv[base + k0..base + k1];
+                for i in (first..buf.len()).step_by(2) {
+                    xs[i] += omega * ((bs[i] + buf[i]) * ds[i] - xs[i]);
                 }
             }
         });

@@ -130,7 +130,10 @@ mod tables;
 mod transfer;
 
 pub use hierarchy::Multigrid;
-pub use krylov::{SolveError, SolveInfo, SolveParams, VCycle, solve_bicgstab, solve_cg};
+pub use krylov::{
+    Jacobi, Preconditioner, SolveError, SolveInfo, SolveParams, VCycle, solve_bicgstab,
+    solve_bicgstab_with, solve_cg, solve_cg_with,
+};
 pub use spec::{
     AxisBc, AxisSpec, Centering, Coefficient, Coefficients, MAX_COARSEST_UNKNOWNS, MultigridError,
     MultigridParams, SideBc,
