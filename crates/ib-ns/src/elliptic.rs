@@ -175,10 +175,16 @@ impl<const D: usize> Elliptic<D> {
         self.beta_uniform = Some(b);
     }
 
-    pub(crate) fn set_beta_field(&mut self, axis: usize, b: &[f64]) {
+    /// Sets `beta` on every axis from fields and a uniform diagonal `a`, re-coarsening once.
+    pub(crate) fn set_beta_fields(&mut self, betas: [&[f64]; D], a: f64) {
+        let c = Coefficients {
+            diag: Coefficient::Uniform(a),
+            beta: betas.map(Coefficient::Field),
+        };
         self.mg
-            .update_beta(axis, Coefficient::Field(b))
+            .set_coefficients(&c)
             .expect("1/rho is positive where the density was checked");
+        self.diag_uniform = Some(a);
         self.beta_uniform = None;
         self.jacobi = false;
     }

@@ -46,9 +46,12 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-10;
 ///
 /// Step 1 is one Helmholtz solve per component (BiCGStab, since the quadratic closure makes
 /// the operator nonsymmetric; CG where it is symmetric), skipped for `mu = 0` where it is
-/// diagonal. Step 2 is a Poisson solve with coefficient `1/rho` on the faces (CG). Both are
-/// preconditioned by one multigrid V-cycle. With a uniform density the coefficients are set
-/// once per `dt`; a variable density resets them every step.
+/// diagonal. Step 2 is a Poisson solve with coefficient `1/rho` on the faces (CG,
+/// preconditioned by one multigrid V-cycle; Galerkin coarse operators at large density
+/// contrasts, see [`crate::multigrid::Coarsening`]). The Helmholtz solves are preconditioned
+/// by Jacobi when the operator is diagonally dominant enough (`2 D (mu/2) / h^2 <= min(rho)/dt`,
+/// the usual case for IB time steps), by the V-cycle otherwise. With a uniform density the
+/// coefficients are set once per `dt`; a variable density resets them every step.
 ///
 /// # Boundary conditions
 ///
@@ -141,9 +144,9 @@ impl<const D: usize> MultigridSolver<D> {
                     }
                     self.velocity[d].set_beta_uniform(0.5 * mu);
                     self.velocity[d].set_diag_field(diag);
-                    self.pressure.set_beta_field(d, beta);
                 }
-                self.pressure.set_diag_uniform(0.0);
+                let betas = std::array::from_fn(|d| self.beta.component(d).as_slice());
+                self.pressure.set_beta_fields(betas, 0.0);
             }
         }
         self.coefficients_for = Some((dt, uniform));

@@ -6,8 +6,8 @@ use faer::Mat;
 use faer::prelude::Solve;
 use faer::sparse::{SparseColMat, Triplet};
 use ib_ns::multigrid::{
-    AxisBc, AxisSpec, Centering, Coefficient, Coefficients, Multigrid, MultigridParams, SideBc,
-    SolveParams, solve_bicgstab, solve_cg,
+    AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients, Multigrid, MultigridParams,
+    SideBc, SolveParams, solve_bicgstab, solve_cg,
 };
 
 /// SplitMix64: reproducible uniform numbers in [0, 1).
@@ -120,11 +120,24 @@ impl<const D: usize> Problem<D> {
         Self { axes, diag, beta }
     }
     fn build(&self, h: f64) -> Multigrid<D> {
+        self.build_with(h, Coarsening::Auto)
+    }
+    fn build_with(&self, h: f64, coarsening: Coarsening) -> Multigrid<D> {
         let c = Coefficients {
             diag: Coefficient::Field(&self.diag),
             beta: std::array::from_fn(|b| Coefficient::Field(&self.beta[b])),
         };
-        Multigrid::new(self.axes, h, &c, &MultigridParams::default()).unwrap()
+        let params = MultigridParams {
+            coarsening,
+            ..MultigridParams::default()
+        };
+        let mg = Multigrid::new(self.axes, h, &c, &params).unwrap();
+        // The ball of contrast 1000 selects Galerkin coarse operators under Auto.
+        let galerkin = !matches!(coarsening, Coarsening::Rediscretize);
+        if mg.levels() > 1 {
+            assert_eq!(mg.is_galerkin(), galerkin);
+        }
+        mg
     }
 }
 
@@ -163,9 +176,20 @@ fn zero_inactive<const D: usize>(mg: &Multigrid<D>, v: &mut [f64]) {
 }
 
 fn control_case<const D: usize>(name: &str, axes: [AxisSpec; D], diag_scale: f64) {
+    for c in [Coarsening::Rediscretize, Coarsening::Galerkin] {
+        control_case_with(&format!("{name} ({c:?})"), axes, diag_scale, c);
+    }
+}
+
+fn control_case_with<const D: usize>(
+    name: &str,
+    axes: [AxisSpec; D],
+    diag_scale: f64,
+    coarsening: Coarsening,
+) {
     let prob = Problem::random(axes, diag_scale, 7);
     let h = 1.0 / axes[0].cells as f64;
-    let mg = prob.build(h);
+    let mg = prob.build_with(h, coarsening);
     let n = mg.len();
     let mut rng = Rng(11);
 
@@ -292,8 +316,19 @@ fn matches_sparse_lu_3d() {
 }
 
 fn symmetry_case<const D: usize>(name: &str, axes: [AxisSpec; D], diag_scale: f64) {
+    for c in [Coarsening::Rediscretize, Coarsening::Galerkin] {
+        symmetry_case_with(&format!("{name} ({c:?})"), axes, diag_scale, c);
+    }
+}
+
+fn symmetry_case_with<const D: usize>(
+    name: &str,
+    axes: [AxisSpec; D],
+    diag_scale: f64,
+    coarsening: Coarsening,
+) {
     let prob = Problem::random(axes, diag_scale, 3);
-    let mg = prob.build(1.0 / axes[0].cells as f64);
+    let mg = prob.build_with(1.0 / axes[0].cells as f64, coarsening);
     assert!(mg.is_symmetric());
     let n = mg.len();
     let mut rng = Rng(5);
@@ -505,12 +540,13 @@ fn pcg_count<const D: usize>(n: usize, ratio: f64) -> usize {
     info.iterations
 }
 
-/// Bounds from the measured behaviour (see the multigrid module doc): for density ratios up
-/// to 100 the counts are flat to within 3 iterations over an 8x refinement (2D) or 4x (3D).
-/// At ratio 1000 the counts still grow slowly with N in 2D (9, 10, 12, 17 at N = 32..256):
-/// the rediscretized coarse operators with averaged coefficients are not Galerkin, so the
-/// coarse correction near the sharp interface degrades on deep hierarchies. That growth is
-/// a known limitation, checked here as at most a doubling, not hidden.
+/// Bounds from the measured behaviour (see the multigrid module doc), default parameters
+/// (`Coarsening::Auto`: rediscretized coarse operators up to ratio 100, Galerkin at 1000).
+/// Measured: 2D ratio 1/10/100 flat at 5-9, ratio 1000 (Galerkin) 7, 9, 10, 10 for
+/// N = 32..256; 3D ratio 1000 5, 7, 9 for N = 16..64. Every count is at most 12, counts
+/// grow by at most 3 over the whole refinement at ratios up to 100, and at ratio 1000 the
+/// last doubling adds at most 1 iteration in 2D (where the counts have levelled off) and 2 in
+/// 3D (where the sizes affordable in a test do not show the plateau yet).
 fn count_table<const D: usize>(sizes: &[usize]) {
     let mut rows = Vec::new();
     for ratio in [1.0, 10.0, 100.0, 1000.0] {
@@ -520,23 +556,20 @@ fn count_table<const D: usize>(sizes: &[usize]) {
     }
     for (ratio, row) in rows {
         let (first, last) = (row[0], row[row.len() - 1]);
+        assert!(
+            row.iter().all(|&c| c <= 12),
+            "{D}D ratio {ratio}: counts {row:?} above 12"
+        );
         if ratio <= 100.0 {
-            assert!(
-                row.iter().all(|&c| c <= 12),
-                "{D}D ratio {ratio}: counts {row:?} above 12"
-            );
             assert!(
                 last <= first + 3,
                 "{D}D ratio {ratio}: counts grow: {row:?}"
             );
         } else {
+            let growth = if D == 2 { 1 } else { 2 };
             assert!(
-                row.iter().all(|&c| c <= 20),
-                "{D}D ratio {ratio}: counts {row:?} above 20"
-            );
-            assert!(
-                last <= 2 * first,
-                "{D}D ratio {ratio}: counts more than double: {row:?}"
+                last <= row[row.len() - 2] + growth,
+                "{D}D ratio {ratio}: counts still growing over the last doubling: {row:?}"
             );
         }
     }

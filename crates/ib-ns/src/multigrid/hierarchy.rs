@@ -7,8 +7,8 @@ use faer::sparse::{SparseColMat, Triplet};
 use super::coarse::CoarseSolver;
 use super::level::{Coef, Level, for_each_index};
 use super::spec::{
-    AxisBc, AxisSpec, Centering, Coefficient, Coefficients, MAX_COARSEST_UNKNOWNS, MultigridError,
-    MultigridParams, SideBc,
+    AUTO_GALERKIN_CONTRAST, AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients,
+    MAX_COARSEST_UNKNOWNS, MultigridError, MultigridParams, SideBc,
 };
 use super::tables::Axis;
 use super::transfer::Transfer;
@@ -44,6 +44,8 @@ pub struct Multigrid<const D: usize> {
     /// True after [`Multigrid::update_diag_finest`]: the coarse levels and the coarsest
     /// factorization do not match the fine coefficients, so the V-cycle must not run.
     pub(crate) coarse_stale: bool,
+    /// Whether the coarse levels are Galerkin stencils (see [`Coarsening`]).
+    pub(crate) galerkin: bool,
 }
 
 impl<const D: usize> std::fmt::Debug for Multigrid<D> {
@@ -206,6 +208,7 @@ impl<const D: usize> Multigrid<D> {
                 .product();
             beta.push(check_coef(&coefficients.beta[b], bl, BETA_NAMES[b], true)?);
         }
+        let galerkin = Self::wants_galerkin(params.coarsening, &beta);
         let mut levels = vec![Level::new(fine_axes, h, diag, beta)];
         let mut transfers = Vec::new();
         for (l, specs) in level_specs.iter().enumerate().skip(1) {
@@ -214,11 +217,15 @@ impl<const D: usize> Multigrid<D> {
             let fine = &levels[l - 1];
             let tr = Transfer::new(&fine.axes, &axes_l, params.series_coarsening);
             let mut lev = Level::new(axes_l, hl, Coef::Uniform(0.0), vec![Coef::Uniform(1.0); D]);
-            tr.coarsen_diag(fine, &mut lev);
-            for b in 0..D {
-                tr.coarsen_beta(fine, &mut lev, b);
+            if galerkin {
+                tr.galerkin(fine, &mut lev);
+            } else {
+                tr.coarsen_diag(fine, &mut lev);
+                for b in 0..D {
+                    tr.coarsen_beta(fine, &mut lev, b);
+                }
+                lev.update_dtot();
             }
-            lev.update_dtot();
             levels.push(lev);
             transfers.push(tr);
         }
@@ -248,10 +255,37 @@ impl<const D: usize> Multigrid<D> {
             singular,
             symmetric,
             coarse_stale: false,
+            galerkin,
         };
         let kw = super::krylov::KrylovWork::new(&mg);
         mg.krylov = Mutex::new(kw);
         Ok(mg)
+    }
+
+    fn wants_galerkin(c: Coarsening, beta: &[Coef]) -> bool {
+        match c {
+            Coarsening::Rediscretize => false,
+            Coarsening::Galerkin => true,
+            Coarsening::Auto => {
+                let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+                for b in beta {
+                    match b {
+                        Coef::Uniform(v) => (lo, hi) = (lo.min(*v), hi.max(*v)),
+                        Coef::Field(f) => {
+                            for &v in f {
+                                (lo, hi) = (lo.min(v), hi.max(v));
+                            }
+                        }
+                    }
+                }
+                hi >= AUTO_GALERKIN_CONTRAST * lo
+            }
+        }
+    }
+
+    /// True when the coarse operators are Galerkin products (see [`Coarsening`]).
+    pub fn is_galerkin(&self) -> bool {
+        self.galerkin
     }
 
     fn diag_is_zero(c: &Coef) -> bool {
@@ -410,9 +444,11 @@ impl<const D: usize> Multigrid<D> {
         }
         let nu = self.params.smoothing_steps;
         let omega = self.params.relaxation;
+        let colors = lev.colors();
         for _ in 0..nu {
-            lev.smooth_color(b, x, 0, omega);
-            lev.smooth_color(b, x, 1, omega);
+            for c in 0..colors {
+                lev.smooth_color(b, x, c, omega, false);
+            }
         }
         let mut r = std::mem::take(&mut w.r[l]);
         lev.residual(b, x, &mut r);
@@ -427,8 +463,9 @@ impl<const D: usize> Multigrid<D> {
         w.b[l + 1] = bc;
         w.x[l + 1] = xc;
         for _ in 0..nu {
-            lev.smooth_color(b, x, 1, omega);
-            lev.smooth_color(b, x, 0, omega);
+            for c in (0..colors).rev() {
+                lev.smooth_color(b, x, c, omega, true);
+            }
         }
     }
 
@@ -522,9 +559,22 @@ impl<const D: usize> Multigrid<D> {
     fn recoarsen(&mut self, diag: bool, beta: [bool; 3]) -> Result<(), MultigridError> {
         self.coarse_stale = false;
         self.levels[0].update_dtot();
+        let galerkin = Self::wants_galerkin(self.params.coarsening, &self.levels[0].beta);
+        // Leaving Galerkin mode: every coarse coefficient must be recomputed.
+        let (diag, beta) = if self.galerkin && !galerkin {
+            (true, [true; 3])
+        } else {
+            (diag, beta)
+        };
+        self.galerkin = galerkin;
         for l in 1..self.levels.len() {
             let (fine, coarse) = self.levels.split_at_mut(l);
             let (fine, coarse) = (&fine[l - 1], &mut coarse[0]);
+            if galerkin {
+                self.transfers[l - 1].galerkin(fine, coarse);
+                continue;
+            }
+            coarse.stencil = None;
             if diag {
                 self.transfers[l - 1].coarsen_diag(fine, coarse);
             }

@@ -1,11 +1,8 @@
-//! faer's matrix-free traits for the operator and the V-cycle, and the preconditioned Krylov
-//! solves (faer's conjugate gradient and BiCGStab).
+//! faer's matrix-free traits for the operator and the preconditioners (V-cycle, Jacobi), and
+//! the preconditioned Krylov solves (a fused conjugate gradient; faer's BiCGStab).
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::matrix_free::bicgstab::{BicgError, BicgParams, bicgstab, bicgstab_scratch};
-use faer::matrix_free::conjugate_gradient::{
-    CgError, CgParams, conjugate_gradient, conjugate_gradient_scratch,
-};
 use faer::matrix_free::{IdentityPrecond, InitialGuessStatus, LinOp, Precond};
 use faer::{MatMut, MatRef, Par};
 use thiserror::Error;
@@ -16,6 +13,8 @@ use super::hierarchy::Multigrid;
 pub(crate) struct KrylovWork {
     stack: MemBuffer,
     rhs: Vec<f64>,
+    /// Conjugate-gradient vectors: residual, preconditioned residual, direction, `A p`.
+    cg: [Vec<f64>; 4],
 }
 
 impl std::fmt::Debug for KrylovWork {
@@ -29,21 +28,17 @@ impl KrylovWork {
         Self {
             stack: MemBuffer::new(StackReq::EMPTY),
             rhs: Vec::new(),
+            cg: Default::default(),
         }
     }
 
     pub fn new<const D: usize>(mg: &Multigrid<D>) -> Self {
         let pc = mg.preconditioner();
-        let req = conjugate_gradient_scratch(pc, mg, 1, Par::Seq).or(bicgstab_scratch(
-            IdentityPrecond { dim: mg.len() },
-            pc,
-            mg,
-            1,
-            Par::Seq,
-        ));
+        let req = bicgstab_scratch(IdentityPrecond { dim: mg.len() }, pc, mg, 1, Par::Seq);
         Self {
             stack: MemBuffer::new(req),
             rhs: vec![0.0; mg.len()],
+            cg: std::array::from_fn(|_| vec![0.0; mg.len()]),
         }
     }
 }
@@ -310,45 +305,46 @@ fn solve<const D: usize>(
         0.0
     };
     let n = mg.len();
-    let rhs = MatRef::from_column_major_slice(&kw.rhs, n, 1);
-    let out = MatMut::from_column_major_slice_mut(x, n, 1);
-    let stack = MemStack::new(&mut kw.stack);
     let tol = params.rel_tolerance;
     let res = match method {
         Method::Cg => {
-            let p = CgParams {
-                initial_guess: InitialGuessStatus::MaybeNonZero,
-                abs_tolerance: 0.0,
-                rel_tolerance: tol,
-                max_iters: params.max_iterations,
-                ..Default::default()
+            let r = match pc {
+                Preconditioner::VCycle => {
+                    assert!(
+                        !mg.coarse_stale,
+                        "V-cycle on a hierarchy whose coarse levels are stale"
+                    );
+                    pcg(mg, &kw.rhs, x, &mut kw.cg, params, |r, z| {
+                        mg.precondition(r, z)
+                    })
+                }
+                Preconditioner::Jacobi => {
+                    let dinv = &mg.levels[0].dinv;
+                    pcg(mg, &kw.rhs, x, &mut kw.cg, params, |r, z| {
+                        for ((z, &r), &d) in z.iter_mut().zip(r).zip(dinv) {
+                            *z = r * d;
+                        }
+                        if mg.singular {
+                            remove_mean(z);
+                        }
+                    })
+                }
             };
-            let r = with_precond!(mg, pc, m => conjugate_gradient(
-                out,
-                m,
-                mg,
-                rhs,
-                p,
-                |_| {},
-                Par::Seq,
-                stack,
-            ));
-            r.map(|i| (i.iter_count, i.rel_residual))
-                .map_err(|e| match e {
-                    CgError::NonPositiveDefiniteOperator => {
-                        SolveError::NotPositiveDefinite { what: "operator" }
-                    }
-                    CgError::NonPositiveDefinitePreconditioner => SolveError::NotPositiveDefinite {
-                        what: "preconditioner",
-                    },
-                    CgError::NoConvergence { rel_residual, .. } => SolveError::NotConverged {
-                        iterations: params.max_iterations,
-                        relative_residual: rel_residual,
-                        tolerance: tol,
-                    },
-                })
+            r.map_err(|e| match e {
+                SolveError::NotConverged {
+                    relative_residual, ..
+                } => SolveError::NotConverged {
+                    iterations: params.max_iterations,
+                    relative_residual,
+                    tolerance: tol,
+                },
+                e => e,
+            })
         }
         Method::Bicgstab => {
+            let rhs = MatRef::from_column_major_slice(&kw.rhs, n, 1);
+            let out = MatMut::from_column_major_slice_mut(x, n, 1);
+            let stack = MemStack::new(&mut kw.stack);
             let p = BicgParams {
                 initial_guess: InitialGuessStatus::MaybeNonZero,
                 abs_tolerance: 0.0,
@@ -385,6 +381,79 @@ fn solve<const D: usize>(
         iterations,
         relative_residual,
         removed_mean,
+    })
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Preconditioned conjugate gradients (Hestenes–Stiefel with the recurrence residual, the
+/// same iteration as faer's, with the vector updates fused into single passes): returns
+/// `(iterations, ||r|| / ||b||)`. `b` is zero on inactive slots (so is every residual, since
+/// `A x` is) and has zero mean in the singular case. The preconditioner `m(r, z)` writes `z`.
+fn pcg<const D: usize>(
+    mg: &Multigrid<D>,
+    b: &[f64],
+    x: &mut [f64],
+    [r, z, p, q]: &mut [Vec<f64>; 4],
+    params: &SolveParams,
+    mut m: impl FnMut(&[f64], &mut [f64]),
+) -> Result<(usize, f64), SolveError> {
+    let lev = &mg.levels[0];
+    let bnorm = dot(b, b).sqrt();
+    if bnorm == 0.0 {
+        x.fill(0.0);
+        return Ok((0, 0.0));
+    }
+    let target = params.rel_tolerance * bnorm;
+    lev.residual(b, x, r);
+    let mut rnorm = dot(r, r).sqrt();
+    if rnorm <= target {
+        return Ok((0, rnorm / bnorm));
+    }
+    m(r, z);
+    let mut rz = dot(r, z);
+    if !(rz > 0.0) {
+        return Err(SolveError::NotPositiveDefinite {
+            what: "preconditioner",
+        });
+    }
+    p.copy_from_slice(z);
+    for it in 1..=params.max_iterations {
+        lev.apply(p, q);
+        let pq = dot(p, q);
+        if !(pq > 0.0) {
+            return Err(SolveError::NotPositiveDefinite { what: "operator" });
+        }
+        let alpha = rz / pq;
+        let mut rr = 0.0;
+        for (((xi, ri), &pi), &qi) in x.iter_mut().zip(r.iter_mut()).zip(&*p).zip(&*q) {
+            *xi += alpha * pi;
+            *ri -= alpha * qi;
+            rr += *ri * *ri;
+        }
+        rnorm = rr.sqrt();
+        if rnorm <= target {
+            return Ok((it, rnorm / bnorm));
+        }
+        m(r, z);
+        let rz_new = dot(r, z);
+        if !(rz_new > 0.0) {
+            return Err(SolveError::NotPositiveDefinite {
+                what: "preconditioner",
+            });
+        }
+        let beta = rz_new / rz;
+        rz = rz_new;
+        for (pi, &zi) in p.iter_mut().zip(&*z) {
+            *pi = zi + beta * *pi;
+        }
+    }
+    Err(SolveError::NotConverged {
+        iterations: params.max_iterations,
+        relative_residual: rnorm / bnorm,
+        tolerance: params.rel_tolerance,
     })
 }
 

@@ -71,6 +71,9 @@ pub(crate) struct Level {
     pub dtot: Vec<f64>,
     /// `1 / dtot` (the smoother multiplies by it).
     pub dinv: Vec<f64>,
+    /// Galerkin coarse levels: the operator as a full `3^nd`-point stencil per point (see
+    /// `galerkin`); `diag` and `beta` are then unused.
+    pub stencil: Option<Vec<f64>>,
 }
 
 impl Level {
@@ -101,9 +104,20 @@ impl Level {
             beta,
             dtot: vec![0.0; len],
             dinv: vec![0.0; len],
+            stencil: None,
         };
         lev.update_dtot();
         lev
+    }
+
+    /// Number of colours of the smoother: red–black (2) for the rediscretized 5/7-point
+    /// operator, `2^nd` parity classes for a Galerkin stencil.
+    pub fn colors(&self) -> usize {
+        if self.stencil.is_some() {
+            1 << self.nd
+        } else {
+            2
+        }
     }
 
     pub fn blen(&self, b: usize) -> usize {
@@ -128,6 +142,9 @@ impl Level {
 
     /// Recomputes the full diagonal after a coefficient change.
     pub fn update_dtot(&mut self) {
+        if self.stencil.is_some() {
+            return; // Set with the stencil (Transfer::galerkin).
+        }
         let mut dtot = std::mem::take(&mut self.dtot);
         for_each_index(&self.shape, self.nd, |idx, p| {
             dtot[p] = if self.active(idx) {
@@ -155,6 +172,10 @@ impl Level {
             return;
         }
         let p: usize = (0..self.nd).map(|d| idx[d] * self.strides[d]).sum();
+        if let Some(st) = &self.stencil {
+            self.stencil_offdiag(st, idx, p, f);
+            return;
+        }
         for b in 0..self.nd {
             let e = &self.axes[b].tab[idx[b]];
             for nb in e.neighbours() {
@@ -328,6 +349,10 @@ impl Level {
     fn residual_like(&self, b: Option<&[f64]>, x: &[f64], out: &mut [f64]) {
         assert_eq!(x.len(), self.len);
         assert_eq!(out.len(), self.len);
+        if let Some(st) = &self.stencil {
+            self.stencil_residual(st, b, x, out);
+            return;
+        }
         let nl = self.shape[self.nd - 1];
         let act = self.axes[self.nd - 1].active;
         let mut buf = [0.0; CHUNK];
@@ -373,7 +398,14 @@ impl Level {
     /// loop the compiler vectorizes), then only the points of `color` are updated: cheaper
     /// than a stride-2 gather, and the same arithmetic point by point (the points of the other
     /// colour are read, not written, in a half-sweep).
-    pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64) {
+    ///
+    /// `reverse` marks a post-smoothing sweep; it matters only for Galerkin stencils, where
+    /// points of one colour can be coupled (see `galerkin`).
+    pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64, reverse: bool) {
+        if let Some(st) = &self.stencil {
+            self.stencil_smooth(st, b, x, color, omega, reverse);
+            return;
+        }
         let last = self.nd - 1;
         let act = self.axes[last].active;
         let mut buf = [0.0; CHUNK];

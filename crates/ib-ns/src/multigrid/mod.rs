@@ -71,6 +71,15 @@
 //!   alternative [`MultigridParams::series_coarsening`] (Cell axis: weighted harmonic mean of
 //!   faces `2E-1, 2E, 2E+1`) measured clearly worse at density ratio 1000 (2D N = 256:
 //!   38 PCG iterations against 17) and is off by default.
+//! - **Galerkin coarse operators** ([`Coarsening`], [`MultigridParams::coarsening`]): instead
+//!   of rediscretizing, `A_c = R A P` with the same transfers, stored as full stencils of 5
+//!   points per axis (on a cell axis `P` spreads a coarse value over four fine cells, so the
+//!   product reaches two coarse neighbours each way). Smoothed by Gauss–Seidel over the `2^D`
+//!   index-parity classes, each in flat order before the coarse correction and in the exact
+//!   reverse order after, so the V-cycle stays symmetric. The default [`Coarsening::Auto`]
+//!   uses them when the `beta` contrast is at least [`AUTO_GALERKIN_CONTRAST`]: PCG counts
+//!   at density ratio 1000 (2D N = 32..256) are 7, 9, 10, 10 against 9, 10, 12, 17
+//!   rediscretized (3D N = 16..64: 5, 7, 9 against 7, 8, 10).
 //! - **Smoother**: red–black Gauss–Seidel with over-relaxation `omega`
 //!   ([`MultigridParams::relaxation`], default 1.15), `nu` sweeps
 //!   ([`MultigridParams::smoothing_steps`], default 3): red then black before the coarse
@@ -83,10 +92,12 @@
 //! ## Krylov solvers
 //!
 //! [`Multigrid`] implements faer's [`LinOp`](faer::matrix_free::LinOp) (the operator) and
-//! [`VCycle`] faer's [`Precond`](faer::matrix_free::Precond) (one V-cycle from zero). The
-//! solvers [`solve_cg`] (symmetric configurations) and [`solve_bicgstab`] (any) run faer's
-//! `conjugate_gradient` / `bicgstab` with that preconditioner and all scratch owned by the
-//! hierarchy. In the singular case the right-hand side is projected to zero mean (the mean
+//! [`VCycle`] and [`Jacobi`] faer's [`Precond`](faer::matrix_free::Precond) (one V-cycle from
+//! zero; the fine diagonal). [`solve_cg`] (symmetric configurations) runs a preconditioned
+//! conjugate gradient with fused vector updates, [`solve_bicgstab`] (any) faer's `bicgstab`,
+//! with the V-cycle, or with the preconditioner chosen in [`solve_cg_with`] /
+//! [`solve_bicgstab_with`] ([`Preconditioner`]; Jacobi pays off when
+//! [`Multigrid::jacobi_bound`] is well below 1), all scratch owned by the hierarchy. In the singular case the right-hand side is projected to zero mean (the mean
 //! removed is reported in [`SolveInfo::removed_mean`]) and the solution returned has zero mean.
 //!
 //! ## Example
@@ -122,6 +133,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 mod coarse;
+mod galerkin;
 mod hierarchy;
 mod krylov;
 mod level;
@@ -135,6 +147,6 @@ pub use krylov::{
     solve_bicgstab_with, solve_cg, solve_cg_with,
 };
 pub use spec::{
-    AxisBc, AxisSpec, Centering, Coefficient, Coefficients, MAX_COARSEST_UNKNOWNS, MultigridError,
-    MultigridParams, SideBc,
+    AUTO_GALERKIN_CONTRAST, AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients,
+    MAX_COARSEST_UNKNOWNS, MultigridError, MultigridParams, SideBc,
 };

@@ -101,6 +101,29 @@ pub struct Coefficients<'a, const D: usize> {
     pub beta: [Coefficient<'a>; D],
 }
 
+/// How the coarse-level operators are formed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Coarsening {
+    /// Rediscretize on each level with coarsened coefficients (harmonic along, arithmetic
+    /// across): 5/7-point operators, red–black smoothing.
+    Rediscretize,
+    /// Galerkin `R A P`: `5^D`-point coarse stencils (25 in 2D, 125 in 3D), `2^D`-colour
+    /// smoothing. PCG counts stay bounded for large coefficient jumps; costlier to set up
+    /// (every coefficient change) and to smooth on the coarse levels.
+    Galerkin,
+    /// Galerkin when the `beta` contrast `max / min` over all axes is at least
+    /// [`AUTO_GALERKIN_CONTRAST`], rediscretization otherwise (uniform coefficients, and
+    /// moderate contrasts where rediscretization is robust and cheaper).
+    #[default]
+    Auto,
+}
+
+/// The `beta` contrast from which [`Coarsening::Auto`] switches to Galerkin coarse operators.
+/// Measured (PCG to 1e-10, 2D N = 32..256, 3D N = 16..64, a ball of density ratio r):
+/// rediscretization keeps the counts flat up to r = 100 and lets them grow at r = 1000.
+pub const AUTO_GALERKIN_CONTRAST: f64 = 200.0;
+
 /// Cycle parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -116,6 +139,8 @@ pub struct MultigridParams {
     /// Coarse `beta` along a cell axis: `true` = weighted harmonic mean of the three fine
     /// faces under the coarse link, `false` = the coincident fine face (see the module doc).
     pub series_coarsening: bool,
+    /// Coarse operators: rediscretized or Galerkin.
+    pub coarsening: Coarsening,
 }
 
 impl Default for MultigridParams {
@@ -125,6 +150,7 @@ impl Default for MultigridParams {
             max_levels: 32,
             relaxation: 1.15,
             series_coarsening: false,
+            coarsening: Coarsening::Auto,
         }
     }
 }

@@ -24,6 +24,13 @@ impl Terms {
         self.len += 1;
     }
 
+    /// The single term `(0, 1)`.
+    pub fn one() -> Self {
+        let mut t = Self::default();
+        t.push(0, 1.0);
+        t
+    }
+
     pub fn as_slice(&self) -> &[(usize, f64)] {
         &self.t[..self.len]
     }
@@ -133,6 +140,11 @@ impl Axis {
             standard,
             active,
         }
+    }
+
+    /// Whether the axis wraps around.
+    pub fn periodic(&self) -> bool {
+        matches!(self.bc, AxisBc::Periodic)
     }
 
     /// The side closures (`None` when periodic).

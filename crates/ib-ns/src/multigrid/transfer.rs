@@ -11,7 +11,7 @@ use super::tables::{Axis, Terms};
 #[derive(Clone, Debug)]
 pub(crate) struct Transfer {
     /// Per axis, per fine slot: coarse slots and weights of `P`.
-    prol: Vec<Vec<Terms>>,
+    pub(crate) prol: Vec<Vec<Terms>>,
     /// Per axis, per coarse slot: fine slots and averaging weights (sum one).
     avg: Vec<Vec<[(usize, f64); 3]>>,
     /// Per axis, per coarse edge: the fine edges in series and their harmonic weights.
