@@ -414,7 +414,7 @@ fn pcg<const D: usize>(
     }
     m(r, z);
     let mut rz = dot(r, z);
-    if !(rz > 0.0) {
+    if rz.is_nan() || rz <= 0.0 {
         return Err(SolveError::NotPositiveDefinite {
             what: "preconditioner",
         });
@@ -423,7 +423,7 @@ fn pcg<const D: usize>(
     for it in 1..=params.max_iterations {
         lev.apply(p, q);
         let pq = dot(p, q);
-        if !(pq > 0.0) {
+        if pq.is_nan() || pq <= 0.0 {
             return Err(SolveError::NotPositiveDefinite { what: "operator" });
         }
         let alpha = rz / pq;
@@ -439,7 +439,7 @@ fn pcg<const D: usize>(
         }
         m(r, z);
         let rz_new = dot(r, z);
-        if !(rz_new > 0.0) {
+        if rz_new.is_nan() || rz_new <= 0.0 {
             return Err(SolveError::NotPositiveDefinite {
                 what: "preconditioner",
             });
