@@ -132,8 +132,12 @@ impl<const D: usize> Problem<D> {
             ..MultigridParams::default()
         };
         let mg = Multigrid::new(self.axes, h, &c, &params).unwrap();
-        // The ball of contrast 1000 selects Galerkin coarse operators under Auto.
-        let galerkin = !matches!(coarsening, Coarsening::Rediscretize);
+        // The ball of contrast 1000 selects Galerkin coarse operators under Auto in 2D.
+        let galerkin = match coarsening {
+            Coarsening::Rediscretize => false,
+            Coarsening::Galerkin => true,
+            _ => D == 2,
+        };
         if mg.levels() > 1 {
             assert_eq!(mg.is_galerkin(), galerkin);
         }
@@ -541,9 +545,9 @@ fn pcg_count<const D: usize>(n: usize, ratio: f64) -> usize {
 }
 
 /// Bounds from the measured behaviour (see the multigrid module doc), default parameters
-/// (`Coarsening::Auto`: rediscretized coarse operators up to ratio 100, Galerkin at 1000).
-/// Measured: 2D ratio 1/10/100 flat at 5-9, ratio 1000 (Galerkin) 7, 9, 10, 10 for
-/// N = 32..256; 3D ratio 1000 5, 7, 9 for N = 16..64. Every count is at most 12, counts
+/// (`Coarsening::Auto`: rediscretized coarse operators up to ratio 100 and in 3D, Galerkin
+/// at ratio 1000 in 2D). Measured: 2D ratio 1/10/100 flat at 7-10, ratio 1000 (Galerkin)
+/// 7, 9, 10, 10 for N = 32..256; 3D ratio 1000 (rediscretized) 7, 8, 10 for N = 16..64. Every count is at most 12, counts
 /// grow by at most 3 over the whole refinement at ratios up to 100, and at ratio 1000 the
 /// last doubling adds at most 1 iteration in 2D (where the counts have levelled off) and 2 in
 /// 3D (where the sizes affordable in a test do not show the plateau yet).

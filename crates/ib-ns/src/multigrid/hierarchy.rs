@@ -278,7 +278,10 @@ impl<const D: usize> Multigrid<D> {
                         }
                     }
                 }
-                hi >= AUTO_GALERKIN_CONTRAST * lo
+                // 3D: 125-point coarse stencils cost more than the iterations they save
+                // (64^3, ratio 1000: 7.3 s against 1.3 s per step; counts 5, 7, 9 against
+                // 7, 8, 10), so Auto stays rediscretized there.
+                D == 2 && hi >= AUTO_GALERKIN_CONTRAST * lo
             }
         }
     }

@@ -112,9 +112,11 @@ pub enum Coarsening {
     /// smoothing. PCG counts stay bounded for large coefficient jumps; costlier to set up
     /// (every coefficient change) and to smooth on the coarse levels.
     Galerkin,
-    /// Galerkin when the `beta` contrast `max / min` over all axes is at least
+    /// In 2D, Galerkin when the `beta` contrast `max / min` over all axes is at least
     /// [`AUTO_GALERKIN_CONTRAST`], rediscretization otherwise (uniform coefficients, and
-    /// moderate contrasts where rediscretization is robust and cheaper).
+    /// moderate contrasts where rediscretization is robust and cheaper). In 3D always
+    /// rediscretization: the 125-point Galerkin stencils cost more than the iterations they
+    /// save at the sizes measured (choose [`Coarsening::Galerkin`] explicitly for them).
     #[default]
     Auto,
 }
