@@ -69,6 +69,11 @@ pub(crate) struct Level {
     pub beta: Vec<Coef>,
     /// Full diagonal of the operator (1 on inactive slots).
     pub dtot: Vec<f64>,
+    /// `1 / dtot` (the smoother multiplies by it).
+    pub dinv: Vec<f64>,
+    /// Galerkin coarse levels: the operator as a full `3^nd`-point stencil per point (see
+    /// `galerkin`); `diag` and `beta` are then unused.
+    pub stencil: Option<Vec<f64>>,
 }
 
 impl Level {
@@ -98,9 +103,21 @@ impl Level {
             diag,
             beta,
             dtot: vec![0.0; len],
+            dinv: vec![0.0; len],
+            stencil: None,
         };
         lev.update_dtot();
         lev
+    }
+
+    /// Number of colours of the smoother: red–black (2) for the rediscretized 5/7-point
+    /// operator, `2^nd` parity classes for a Galerkin stencil.
+    pub fn colors(&self) -> usize {
+        if self.stencil.is_some() {
+            1 << self.nd
+        } else {
+            2
+        }
     }
 
     pub fn blen(&self, b: usize) -> usize {
@@ -125,6 +142,9 @@ impl Level {
 
     /// Recomputes the full diagonal after a coefficient change.
     pub fn update_dtot(&mut self) {
+        if self.stencil.is_some() {
+            return; // Set with the stencil (Transfer::galerkin).
+        }
         let mut dtot = std::mem::take(&mut self.dtot);
         for_each_index(&self.shape, self.nd, |idx, p| {
             dtot[p] = if self.active(idx) {
@@ -139,6 +159,9 @@ impl Level {
                 1.0
             };
         });
+        for (i, d) in self.dinv.iter_mut().zip(&dtot) {
+            *i = 1.0 / d;
+        }
         self.dtot = dtot;
     }
 
@@ -149,6 +172,10 @@ impl Level {
             return;
         }
         let p: usize = (0..self.nd).map(|d| idx[d] * self.strides[d]).sum();
+        if let Some(st) = &self.stencil {
+            self.stencil_offdiag(st, idx, p, f);
+            return;
+        }
         for b in 0..self.nd {
             let e = &self.axes[b].tab[idx[b]];
             for nb in e.neighbours() {
@@ -322,6 +349,10 @@ impl Level {
     fn residual_like(&self, b: Option<&[f64]>, x: &[f64], out: &mut [f64]) {
         assert_eq!(x.len(), self.len);
         assert_eq!(out.len(), self.len);
+        if let Some(st) = &self.stencil {
+            self.stencil_residual(st, b, x, out);
+            return;
+        }
         let nl = self.shape[self.nd - 1];
         let act = self.axes[self.nd - 1].active;
         let mut buf = [0.0; CHUNK];
@@ -360,8 +391,21 @@ impl Level {
         });
     }
 
-    /// One Gauss–Seidel half-sweep over the points of `color` (parity of the index sum).
-    pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64) {
+    /// One Gauss–Seidel half-sweep over the points of `color` (parity of the index sum),
+    /// over-relaxed by `omega`.
+    ///
+    /// The off-diagonal sums are computed for every point of a chunk of the row (a stride-1
+    /// loop the compiler vectorizes), then only the points of `color` are updated: cheaper
+    /// than a stride-2 gather, and the same arithmetic point by point (the points of the other
+    /// colour are read, not written, in a half-sweep).
+    ///
+    /// `reverse` marks a post-smoothing sweep; it matters only for Galerkin stencils, where
+    /// points of one colour can be coupled (see `galerkin`).
+    pub fn smooth_color(&self, b: &[f64], x: &mut [f64], color: usize, omega: f64, reverse: bool) {
+        if let Some(st) = &self.stencil {
+            self.stencil_smooth(st, b, x, color, omega, reverse);
+            return;
+        }
         let last = self.nd - 1;
         let act = self.axes[last].active;
         let mut buf = [0.0; CHUNK];
@@ -374,19 +418,17 @@ impl Level {
             let base: usize = (0..last).map(|d| outer[d] * self.strides[d]).sum();
             let parity = ((0..last).map(|d| outer[d]).sum::<usize>() + color) % 2;
             let (terms, nt) = self.row_terms(outer, base);
-            // The first active point of this colour, then chunks of CHUNK / 2 points.
-            let first = act.0 + (parity + 2 - act.0 % 2) % 2;
-            for k0 in (first..act.1).step_by(CHUNK) {
+            for k0 in (act.0..act.1).step_by(CHUNK) {
                 let k1 = (k0 + CHUNK).min(act.1);
-                let buf = &mut buf[..(k1 - k0).div_ceil(2)];
-                self.row_off::<2>(x, (outer, base, &terms[..nt]), k0, buf);
-                let span = 2 * buf.len() - 1;
-                let xs = &mut x[base + k0..][..span];
-                let bs = &b[base + k0..][..span];
-                let ds = &self.dtot[base + k0..][..span];
-                for (j, &s) in buf.iter().enumerate() {
-                    let i = 2 * j;
-                    xs[i] += omega * ((bs[i] + s) / ds[i] - xs[i]);
+                let buf = &mut buf[..k1 - k0];
+                self.row_off::<1>(x, (outer, base, &terms[..nt]), k0, buf);
+                // The first point of this colour in the chunk.
+                let first = (parity + 2 - k0 % 2) % 2;
+                let xs = &mut x[base + k0..base + k1];
+                let bs = &b[base + k0..base + k1];
+                let ds = &self.dinv[base + k0..base + k1];
+                for i in (first..buf.len()).step_by(2) {
+                    xs[i] += omega * ((bs[i] + buf[i]) * ds[i] - xs[i]);
                 }
             }
         });
