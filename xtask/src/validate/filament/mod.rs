@@ -69,7 +69,7 @@ fn run_all(base: &Case, variants: &[Variant], out: &Path) -> anyhow::Result<Vec<
                     let r = runs::run(base, v, out);
                     if let Ok(rec) = &r {
                         println!(
-                            "   run {:<14} {} x {}, dt {:.1e}, t = {}: {:.0} s ({})",
+                            "   run {:<14} {} x {}, dt {:.1e}, t = {:.3} s: {:.0} s wall ({})",
                             v.label,
                             v.cells[0],
                             v.cells[1],
