@@ -126,7 +126,10 @@ mod tests {
         assert_eq!(o.periods(), 0);
         assert_eq!(o.frequency(5), None);
         assert_eq!(o.min_amplitude(5), None);
-        assert!(max_excursion(&t, &s, 0.15, 0.0) < 2e-4);
+        // For t >= 0.15 the signal is at most 0.3 e^-7.5 + 1e-4 = 2.66e-4 and reaches at
+        // least the decay's 1.66e-4 at t = 0.15.
+        let e = max_excursion(&t, &s, 0.15, 0.0);
+        assert!(e > 1.6e-4 && e < 2.7e-4, "{e}");
     }
 
     #[test]
