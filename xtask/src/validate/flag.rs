@@ -6,7 +6,7 @@
 //! length and swing towards the stream.
 
 use super::oscillation::analyse;
-use super::util::{load_case, positive};
+use super::util::{load_case, polyline_length, positive};
 use super::{Check, Metric};
 use anyhow::Context;
 use ib::run::build;
@@ -26,16 +26,10 @@ struct Flag {
     wall_s: f64,
 }
 
-fn length(x: &[[f64; 2]]) -> f64 {
-    x.windows(2)
-        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
-        .sum()
-}
-
 fn fly(case: &Case) -> anyhow::Result<Flag> {
     let mut sim = build::<2>(case)?;
     let lead = sim.bodies()[0].x[0];
-    let rest = length(&sim.bodies()[0].x);
+    let rest = polyline_length(&sim.bodies()[0].x);
     let mut f = Flag {
         t: Vec::new(),
         tail_y: Vec::new(),
@@ -50,7 +44,7 @@ fn fly(case: &Case) -> anyhow::Result<Flag> {
         let x = &sim.bodies()[0].x;
         f.t.push(sim.time());
         f.tail_y.push(x[x.len() - 1][1] - lead[1]);
-        f.max_strain = f.max_strain.max((length(x) / rest - 1.0).abs());
+        f.max_strain = f.max_strain.max((polyline_length(x) / rest - 1.0).abs());
         f.max_speed = f.max_speed.max(sim.fluid().u.max_abs());
     }
     f.wall_s = start.elapsed().as_secs_f64();

@@ -127,6 +127,13 @@ pub fn circle_pressure_jump(
     si / ni as f64 - so / no as f64
 }
 
+/// Length of the polyline through `x` (2D).
+pub fn polyline_length(x: &[[f64; 2]]) -> f64 {
+    x.windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

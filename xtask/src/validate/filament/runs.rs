@@ -1,7 +1,7 @@
 //! One filament run: the case variant, and what is recorded while it runs (the tip
 //! trajectory, the largest strain, a snapshot at a flapping phase).
 
-use crate::validate::util::positive;
+use crate::validate::util::{polyline_length, positive};
 use anyhow::Context;
 use ib::grid::ops::vorticity;
 use ib::run::case::{Case, MassAmount, MassMethod, ShapeSpec};
@@ -67,7 +67,7 @@ pub struct Record {
     pub tip_x: Vec<f64>,
     /// Anchor minus tip along y (the filament's streamwise extent).
     pub drop_y: Vec<f64>,
-    /// Largest relative stretch of the filament's length during the run.
+    /// Largest relative change of the filament's length during the run.
     pub max_strain: f64,
     /// Largest `|u|` on the grid during the run.
     pub max_velocity: f64,
@@ -132,12 +132,6 @@ fn finite(v: f64) -> ib::run::case::Finite {
     ib::run::case::Finite::new(v).expect("scaled masses are finite")
 }
 
-fn length(x: &[[f64; 2]]) -> f64 {
-    x.windows(2)
-        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
-        .sum()
-}
-
 fn snapshot(sim: &Simulation<2>) -> Snapshot {
     let g = sim.grid();
     let [nx, ny] = g.n();
@@ -165,7 +159,7 @@ pub fn run(base: &Case, v: &Variant, out: &Path) -> anyhow::Result<Record> {
     let sim = build::<2>(&case)?;
     let solver = sim.solver().name();
     let anchor = sim.bodies()[0].x[0];
-    let rest = length(&sim.bodies()[0].x);
+    let rest = polyline_length(&sim.bodies()[0].x);
     let mut rec = Record {
         variant: v.clone(),
         t: Vec::with_capacity(case.steps()),
@@ -192,7 +186,7 @@ pub fn run(base: &Case, v: &Variant, out: &Path) -> anyhow::Result<Record> {
         rec.t.push(sim.time());
         rec.tip_x.push(dx);
         rec.drop_y.push(anchor[1] - tip[1]);
-        rec.max_strain = rec.max_strain.max(length(x) / rest - 1.0);
+        rec.max_strain = rec.max_strain.max((polyline_length(x) / rest - 1.0).abs());
         rec.max_velocity = rec.max_velocity.max(sim.fluid().u.max_abs());
         dropped = sim.tracers_dropped();
         if sim.time() >= v.snapshot_from && previous.is_some_and(|p| p < 0.0 && dx >= 0.0) {
