@@ -159,7 +159,7 @@ impl<const D: usize> Tracers<D> {
 
 /// Copies `x` into `out`, moving each point along the bounded axes into the region where the
 /// kernel keeps its clearance (`W/2` cells from each side); periodic axes are left alone.
-pub(crate) fn clamp_into<const D: usize>(
+fn clamp_into<const D: usize>(
     grid: &Grid<D>,
     kernel: KernelKind,
     x: &[[f64; D]],
