@@ -1,10 +1,14 @@
 //! One fluid step of the same scene three ways: the periodic FFT solver (uniform density), the
 //! multigrid projection solver at uniform density, and the multigrid solver with a density
-//! ratio of 1000 (a heavy disk or ball of radius L/5 in the middle of the box), single thread.
+//! ratio of 1000 (a heavy disk or ball of radius L/5 in the middle of the box; with the
+//! default (rediscretized) coarse operators, and with Galerkin and rediscretized ones set
+//! explicitly), single
+//! thread.
 //! Skew-symmetric advection with history and an Eulerian force, 2D 512^2 and 3D 64^3.
 #![allow(missing_docs)]
 use criterion::{Criterion, criterion_group, criterion_main};
 use ib_grid::{FaceVector, Grid};
+use ib_ns::multigrid::Coarsening;
 use ib_ns::{
     Advection, FluidParams, FluidSolver, FluidState, Forcing, MultigridSolver, PeriodicFftSolver,
 };
@@ -30,6 +34,10 @@ fn bench_dim<const D: usize>(c: &mut Criterion, n: usize) {
         [if r2.sqrt() < 0.2 * len { 1000.0 } else { 1.0 }; D]
     });
     let dt = 0.1 * g.h();
+    let mut galerkin = MultigridSolver::new(&g, params).unwrap();
+    galerkin
+        .set_pressure_coarsening(Coarsening::Galerkin)
+        .unwrap();
     let mut solvers: Vec<(&str, Box<dyn FluidSolver<D>>, bool)> = vec![
         (
             "fft",
@@ -46,6 +54,7 @@ fn bench_dim<const D: usize>(c: &mut Criterion, n: usize) {
             Box::new(MultigridSolver::new(&g, params).unwrap()),
             true,
         ),
+        ("multigrid ratio 1000 galerkin", Box::new(galerkin), true),
     ];
     for (name, solver, variable) in &mut solvers {
         let forcing = Forcing {

@@ -9,7 +9,7 @@
 
 use crate::error::FluidError;
 use crate::multigrid::{
-    AxisBc, AxisSpec, Centering, Coefficient, Coefficients, Multigrid, MultigridError,
+    AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients, Multigrid, MultigridError,
     MultigridParams, Preconditioner, SideBc, SolveError, SolveParams, solve_bicgstab_with,
     solve_cg_with,
 };
@@ -134,6 +134,11 @@ impl<const D: usize> Elliptic<D> {
             }
             None => false,
         }
+    }
+
+    /// See [`Multigrid::set_coarsening`].
+    pub(crate) fn set_coarsening(&mut self, c: Coarsening) -> Result<(), FluidError> {
+        self.mg.set_coarsening(c).map_err(mg_error)
     }
 
     pub(crate) fn set_diag_uniform(&mut self, a: f64) {

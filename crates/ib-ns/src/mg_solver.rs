@@ -47,8 +47,8 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-10;
 /// Step 1 is one Helmholtz solve per component (BiCGStab, since the quadratic closure makes
 /// the operator nonsymmetric; CG where it is symmetric), skipped for `mu = 0` where it is
 /// diagonal. Step 2 is a Poisson solve with coefficient `1/rho` on the faces (CG,
-/// preconditioned by one multigrid V-cycle; Galerkin coarse operators at large density
-/// contrasts, see [`crate::multigrid::Coarsening`]). The Helmholtz solves are preconditioned
+/// preconditioned by one multigrid V-cycle with rediscretized coarse operators, or Galerkin
+/// ones on request: [`MultigridSolver::set_pressure_coarsening`]). The Helmholtz solves are preconditioned
 /// by Jacobi when the operator is diagonally dominant enough (`2 D (mu/2) / h^2 <= min(rho)/dt`,
 /// the usual case for IB time steps), by the V-cycle otherwise. With a uniform density the
 /// coefficients are set once per `dt`; a variable density resets them every step.
@@ -115,6 +115,18 @@ impl<const D: usize> MultigridSolver<D> {
     /// The relative residual every linear solve is taken to (default [`DEFAULT_TOLERANCE`]).
     pub fn set_tolerance(&mut self, tolerance: f64) {
         self.tolerance = tolerance;
+    }
+
+    /// How the pressure solver's coarse operators are formed (default
+    /// [`Coarsening::Rediscretize`](crate::multigrid::Coarsening::Rediscretize)).
+    ///
+    /// # Errors
+    /// [`FluidError::Multigrid`] if the coarsest matrix of the new hierarchy cannot be factored.
+    pub fn set_pressure_coarsening(
+        &mut self,
+        coarsening: crate::multigrid::Coarsening,
+    ) -> Result<(), FluidError> {
+        self.pressure.set_coarsening(coarsening)
     }
 
     /// Sets the coefficients of the Helmholtz and Poisson operators for this step.

@@ -120,7 +120,7 @@ impl<const D: usize> Problem<D> {
         Self { axes, diag, beta }
     }
     fn build(&self, h: f64) -> Multigrid<D> {
-        self.build_with(h, Coarsening::Auto)
+        self.build_with(h, Coarsening::Rediscretize)
     }
     fn build_with(&self, h: f64, coarsening: Coarsening) -> Multigrid<D> {
         let c = Coefficients {
@@ -132,12 +132,7 @@ impl<const D: usize> Problem<D> {
             ..MultigridParams::default()
         };
         let mg = Multigrid::new(self.axes, h, &c, &params).unwrap();
-        // The ball of contrast 1000 selects Galerkin coarse operators under Auto in 2D.
-        let galerkin = match coarsening {
-            Coarsening::Rediscretize => false,
-            Coarsening::Galerkin => true,
-            _ => D == 2,
-        };
+        let galerkin = coarsening == Coarsening::Galerkin;
         if mg.levels() > 1 {
             assert_eq!(mg.is_galerkin(), galerkin);
         }
@@ -487,7 +482,7 @@ fn vcycle_convergence_factor_3d() {
 
 /// PCG iterations to 1e-10 for beta = 1/rho with rho = ratio inside a ball of radius 0.2
 /// (face values by harmonic averaging of cell densities), Neumann walls, a = 0.
-fn pcg_count<const D: usize>(n: usize, ratio: f64) -> usize {
+fn pcg_count<const D: usize>(n: usize, ratio: f64, coarsening: Coarsening) -> usize {
     let axes = [bounded(n, Cell, Neu, Neu); D];
     let shape = [n; D];
     let h = 1.0 / n as f64;
@@ -521,7 +516,11 @@ fn pcg_count<const D: usize>(n: usize, ratio: f64) -> usize {
         diag: Coefficient::Uniform(0.0),
         beta: std::array::from_fn(|b| Coefficient::Field(&beta[b])),
     };
-    let mg = Multigrid::new(axes, h, &c, &MultigridParams::default()).unwrap();
+    let params = MultigridParams {
+        coarsening,
+        ..MultigridParams::default()
+    };
+    let mg = Multigrid::new(axes, h, &c, &params).unwrap();
     let mut b = Rng(9).vec(cells);
     let m = b.iter().sum::<f64>() / cells as f64;
     b.iter_mut().for_each(|v| *v -= m);
@@ -544,39 +543,47 @@ fn pcg_count<const D: usize>(n: usize, ratio: f64) -> usize {
     info.iterations
 }
 
-/// Bounds from the measured behaviour (see the multigrid module doc), default parameters
-/// (`Coarsening::Auto`: rediscretized coarse operators up to ratio 100 and in 3D, Galerkin
-/// at ratio 1000 in 2D). Measured: 2D ratio 1/10/100 flat at 7-10, ratio 1000 (Galerkin)
-/// 7, 9, 10, 10 for N = 32..256; 3D ratio 1000 (rediscretized) 7, 8, 10 for N = 16..64. Every count is at most 12, counts
-/// grow by at most 3 over the whole refinement at ratios up to 100, and at ratio 1000 the
-/// last doubling adds at most 1 iteration in 2D (where the counts have levelled off) and 2 in
-/// 3D (where the sizes affordable in a test do not show the plateau yet).
+/// Bounds from the measured behaviour (see the multigrid module doc and [`Coarsening`]).
+/// Measured, rediscretized (the default): 2D ratio 1/10/100 flat at 7-10, ratio 1000 9, 10,
+/// 12, 17 for N = 32..256; 3D ratio 1000 7, 8, 10 for N = 16..64. Galerkin at ratio 1000: 2D
+/// 7, 9, 10, 10; 3D 5, 7, 9. Gates: every rediscretized count at most 12 and growing by at
+/// most 3 over the refinement at ratios up to 100; at ratio 1000 rediscretized at most 20 (2D)
+/// and 12 (3D), and Galerkin bounded: at most 12 and, over the last doubling, at most 1 more
+/// iteration in 2D (where the counts have levelled off) and 2 in 3D (where the sizes
+/// affordable in a test do not show the plateau yet).
 fn count_table<const D: usize>(sizes: &[usize]) {
-    let mut rows = Vec::new();
-    for ratio in [1.0, 10.0, 100.0, 1000.0] {
-        let row: Vec<usize> = sizes.iter().map(|&n| pcg_count::<D>(n, ratio)).collect();
-        println!("{D}D density ratio {ratio:>6}: N = {sizes:?}, PCG iterations {row:?}");
-        rows.push((ratio, row));
-    }
-    for (ratio, row) in rows {
-        let (first, last) = (row[0], row[row.len() - 1]);
+    let counts = |ratio: f64, c: Coarsening| -> Vec<usize> {
+        let row: Vec<usize> = sizes.iter().map(|&n| pcg_count::<D>(n, ratio, c)).collect();
+        println!("{D}D density ratio {ratio:>6}, {c:?}: N = {sizes:?}, PCG iterations {row:?}");
+        row
+    };
+    for ratio in [1.0, 10.0, 100.0] {
+        let row = counts(ratio, Coarsening::Rediscretize);
         assert!(
             row.iter().all(|&c| c <= 12),
             "{D}D ratio {ratio}: counts {row:?} above 12"
         );
-        if ratio <= 100.0 {
-            assert!(
-                last <= first + 3,
-                "{D}D ratio {ratio}: counts grow: {row:?}"
-            );
-        } else {
-            let growth = if D == 2 { 1 } else { 2 };
-            assert!(
-                last <= row[row.len() - 2] + growth,
-                "{D}D ratio {ratio}: counts still growing over the last doubling: {row:?}"
-            );
-        }
+        assert!(
+            row[row.len() - 1] <= row[0] + 3,
+            "{D}D ratio {ratio}: counts grow: {row:?}"
+        );
     }
+    let row = counts(1000.0, Coarsening::Rediscretize);
+    let cap = if D == 2 { 20 } else { 12 };
+    assert!(
+        row.iter().all(|&c| c <= cap),
+        "{D}D ratio 1000, rediscretized: counts {row:?} above {cap}"
+    );
+    let row = counts(1000.0, Coarsening::Galerkin);
+    let growth = if D == 2 { 1 } else { 2 };
+    assert!(
+        row.iter().all(|&c| c <= 12),
+        "{D}D ratio 1000, Galerkin: counts {row:?} above 12"
+    );
+    assert!(
+        row[row.len() - 1] <= row[row.len() - 2] + growth,
+        "{D}D ratio 1000, Galerkin: counts still growing over the last doubling: {row:?}"
+    );
 }
 
 #[test]

@@ -7,8 +7,8 @@ use faer::sparse::{SparseColMat, Triplet};
 use super::coarse::CoarseSolver;
 use super::level::{Coef, Level, for_each_index};
 use super::spec::{
-    AUTO_GALERKIN_CONTRAST, AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients,
-    MAX_COARSEST_UNKNOWNS, MultigridError, MultigridParams, SideBc,
+    AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients, MAX_COARSEST_UNKNOWNS,
+    MultigridError, MultigridParams, SideBc,
 };
 use super::tables::Axis;
 use super::transfer::Transfer;
@@ -208,7 +208,7 @@ impl<const D: usize> Multigrid<D> {
                 .product();
             beta.push(check_coef(&coefficients.beta[b], bl, BETA_NAMES[b], true)?);
         }
-        let galerkin = Self::wants_galerkin(params.coarsening, &beta);
+        let galerkin = Self::wants_galerkin(params.coarsening);
         let mut levels = vec![Level::new(fine_axes, h, diag, beta)];
         let mut transfers = Vec::new();
         for (l, specs) in level_specs.iter().enumerate().skip(1) {
@@ -262,28 +262,8 @@ impl<const D: usize> Multigrid<D> {
         Ok(mg)
     }
 
-    fn wants_galerkin(c: Coarsening, beta: &[Coef]) -> bool {
-        match c {
-            Coarsening::Rediscretize => false,
-            Coarsening::Galerkin => true,
-            Coarsening::Auto => {
-                let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-                for b in beta {
-                    match b {
-                        Coef::Uniform(v) => (lo, hi) = (lo.min(*v), hi.max(*v)),
-                        Coef::Field(f) => {
-                            for &v in f {
-                                (lo, hi) = (lo.min(v), hi.max(v));
-                            }
-                        }
-                    }
-                }
-                // 3D: 125-point coarse stencils cost more than the iterations they save
-                // (64^3, ratio 1000: 7.3 s against 1.3 s per step; counts 5, 7, 9 against
-                // 7, 8, 10), so Auto stays rediscretized there.
-                D == 2 && hi >= AUTO_GALERKIN_CONTRAST * lo
-            }
-        }
+    fn wants_galerkin(c: Coarsening) -> bool {
+        c == Coarsening::Galerkin
     }
 
     /// True when the coarse operators are Galerkin products (see [`Coarsening`]).
@@ -472,6 +452,16 @@ impl<const D: usize> Multigrid<D> {
         }
     }
 
+    /// Chooses how the coarse operators are formed from now on (see [`Coarsening`]) and
+    /// recomputes the hierarchy for the current coefficients.
+    ///
+    /// # Errors
+    /// [`MultigridError::SingularCoarse`] if the new coarsest matrix cannot be factored.
+    pub fn set_coarsening(&mut self, coarsening: Coarsening) -> Result<(), MultigridError> {
+        self.params.coarsening = coarsening;
+        self.recoarsen(true, [true; 3])
+    }
+
     /// Replaces all coefficients (see [`Multigrid::update_diag`], [`Multigrid::update_beta`]).
     ///
     /// # Errors
@@ -562,7 +552,7 @@ impl<const D: usize> Multigrid<D> {
     fn recoarsen(&mut self, diag: bool, beta: [bool; 3]) -> Result<(), MultigridError> {
         self.coarse_stale = false;
         self.levels[0].update_dtot();
-        let galerkin = Self::wants_galerkin(self.params.coarsening, &self.levels[0].beta);
+        let galerkin = Self::wants_galerkin(self.params.coarsening);
         // Leaving Galerkin mode: every coarse coefficient must be recomputed.
         let (diag, beta) = if self.galerkin && !galerkin {
             (true, [true; 3])

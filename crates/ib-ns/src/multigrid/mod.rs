@@ -76,11 +76,9 @@
 //!   points per axis (on a cell axis `P` spreads a coarse value over four fine cells, so the
 //!   product reaches two coarse neighbours each way). Smoothed by Gauss–Seidel over the `2^D`
 //!   index-parity classes, each in flat order before the coarse correction and in the exact
-//!   reverse order after, so the V-cycle stays symmetric. The default [`Coarsening::Auto`]
-//!   uses them in 2D when the `beta` contrast is at least [`AUTO_GALERKIN_CONTRAST`]: PCG
-//!   counts at density ratio 1000 (2D N = 32..256) are 7, 9, 10, 10 against 9, 10, 12, 17
-//!   rediscretized. In 3D (N = 16..64: 5, 7, 9 against 7, 8, 10) the 125-point stencils
-//!   cost more time than they save, so `Auto` keeps rediscretization there.
+//!   reverse order after, so the V-cycle stays symmetric. PCG counts at density ratio 1000
+//!   (2D N = 32..256) are 7, 9, 10, 10 against 9, 10, 12, 17 rediscretized, but a step
+//!   costs about ten times more (see [`Coarsening`]), so rediscretization is the default.
 //! - **Smoother**: red–black Gauss–Seidel with over-relaxation `omega`
 //!   ([`MultigridParams::relaxation`], default 1.15), `nu` sweeps
 //!   ([`MultigridParams::smoothing_steps`], default 3): red then black before the coarse
@@ -148,6 +146,6 @@ pub use krylov::{
     solve_bicgstab_with, solve_cg, solve_cg_with,
 };
 pub use spec::{
-    AUTO_GALERKIN_CONTRAST, AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients,
-    MAX_COARSEST_UNKNOWNS, MultigridError, MultigridParams, SideBc,
+    AxisBc, AxisSpec, Centering, Coarsening, Coefficient, Coefficients, MAX_COARSEST_UNKNOWNS,
+    MultigridError, MultigridParams, SideBc,
 };

@@ -102,29 +102,27 @@ pub struct Coefficients<'a, const D: usize> {
 }
 
 /// How the coarse-level operators are formed.
+///
+/// Measured (PCG to 1e-10 with one V-cycle as preconditioner, a ball of density ratio 1000,
+/// `cargo test -p ib-ns --release --test multigrid -- --nocapture`): Galerkin keeps the counts
+/// bounded (2D N = 32..256: 7, 9, 10, 10) where rediscretization lets them grow (9, 10, 12,
+/// 17); in 3D (N = 16..64) both are nearly flat (5, 7, 9 against 7, 8, 10). In time Galerkin
+/// loses: one variable-density fluid step on 512^2 costs about ten times more with it
+/// (`cargo bench -p ib-ns --bench variable_density`), because its coarse operators are
+/// rebuilt every step and its 25-point coarse stencils make a V-cycle dearer, so the default
+/// is rediscretization and Galerkin is for problems where robustness matters more than speed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Coarsening {
     /// Rediscretize on each level with coarsened coefficients (harmonic along, arithmetic
     /// across): 5/7-point operators, red–black smoothing.
+    #[default]
     Rediscretize,
     /// Galerkin `R A P`: `5^D`-point coarse stencils (25 in 2D, 125 in 3D), `2^D`-colour
     /// smoothing. PCG counts stay bounded for large coefficient jumps; costlier to set up
     /// (every coefficient change) and to smooth on the coarse levels.
     Galerkin,
-    /// In 2D, Galerkin when the `beta` contrast `max / min` over all axes is at least
-    /// [`AUTO_GALERKIN_CONTRAST`], rediscretization otherwise (uniform coefficients, and
-    /// moderate contrasts where rediscretization is robust and cheaper). In 3D always
-    /// rediscretization: the 125-point Galerkin stencils cost more than the iterations they
-    /// save at the sizes measured (choose [`Coarsening::Galerkin`] explicitly for them).
-    #[default]
-    Auto,
 }
-
-/// The `beta` contrast from which [`Coarsening::Auto`] switches to Galerkin coarse operators.
-/// Measured (PCG to 1e-10, 2D N = 32..256, 3D N = 16..64, a ball of density ratio r):
-/// rediscretization keeps the counts flat up to r = 100 and lets them grow at r = 1000.
-pub const AUTO_GALERKIN_CONTRAST: f64 = 200.0;
 
 /// Cycle parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -152,7 +150,7 @@ impl Default for MultigridParams {
             max_levels: 32,
             relaxation: 1.15,
             series_coarsening: false,
-            coarsening: Coarsening::Auto,
+            coarsening: Coarsening::Rediscretize,
         }
     }
 }
