@@ -78,7 +78,7 @@
 //!   index-parity classes, each in flat order before the coarse correction and in the exact
 //!   reverse order after, so the V-cycle stays symmetric. PCG counts at density ratio 1000
 //!   (2D N = 32..256) are 7, 9, 10, 10 against 9, 10, 12, 17 rediscretized, but a step
-//!   costs about ten times more (see [`Coarsening`]), so rediscretization is the default.
+//!   costs 1.8x (2D) to 5x (3D) more (see [`Coarsening`]), so rediscretization is the default.
 //! - **Smoother**: red–black Gauss–Seidel with over-relaxation `omega`
 //!   ([`MultigridParams::relaxation`], default 1.15), `nu` sweeps
 //!   ([`MultigridParams::smoothing_steps`], default 3): red then black before the coarse

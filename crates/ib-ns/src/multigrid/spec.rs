@@ -107,10 +107,11 @@ pub struct Coefficients<'a, const D: usize> {
 /// `cargo test -p ib-ns --release --test multigrid -- --nocapture`): Galerkin keeps the counts
 /// bounded (2D N = 32..256: 7, 9, 10, 10) where rediscretization lets them grow (9, 10, 12,
 /// 17); in 3D (N = 16..64) both are nearly flat (5, 7, 9 against 7, 8, 10). In time Galerkin
-/// loses: one variable-density fluid step on 512^2 costs about ten times more with it
+/// loses: one variable-density fluid step at ratio 1000 costs 1.8x more with it on 512^2
+/// (16 against 27 Krylov iterations in all, `examples/vd_probe.rs`) and 5x more on 64^3
 /// (`cargo bench -p ib-ns --bench variable_density`), because its coarse operators are
-/// rebuilt every step and its 25-point coarse stencils make a V-cycle dearer, so the default
-/// is rediscretization and Galerkin is for problems where robustness matters more than speed.
+/// rebuilt every step and its `5^D`-point coarse stencils make a V-cycle dearer. So the
+/// default is rediscretization; Galerkin is for problems where robustness matters more.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Coarsening {

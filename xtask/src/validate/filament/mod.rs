@@ -238,7 +238,7 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
 
 fn quick(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let (l, v0) = length_and_speed(base)?;
-    let cells = [base.grid.cells[0] / 2, base.grid.cells[1] / 2];
+    let cells = [base.grid.cells[0] / 3, base.grid.cells[1] / 3];
     let end = 0.05;
     let variants = vec![
         variant("quick_massive", MassModel::Penalty, 0.1 * l, cells, end),
