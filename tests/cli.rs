@@ -155,6 +155,34 @@ fn a_closed_curve_with_fewer_than_three_points_is_refused() {
 }
 
 #[test]
+fn a_tether_shake_with_the_wrong_dimension_is_refused() {
+    let tethered = SMALL.replace(
+        "forces: [Springs(stiffness: 10.0, rest_length: Zero)],",
+        "forces: [Springs(stiffness: 10.0, rest_length: Zero),\n                 Tethers(points: [0], stiffness: 5.0, motion: Shake(amplitude: [0.01, 0.0, 0.0], period: 0.1, cycles: 2.0))],",
+    );
+    let e = refused(&tethered);
+    assert!(e.contains("forces[1].motion.amplitude"), "{e}");
+    assert!(e.contains("bad.ron:13:69:"), "{e}");
+    let ok = tethered.replace("[0.01, 0.0, 0.0]", "[0.01, 0.0]");
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), "ok.ron", &ok);
+    let out = ib()
+        .args(["check", case.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let e = refused(&tethered.replace("cycles: 2.0", "cycles: 0.0"));
+    assert!(
+        e.contains("bad.ron:13:119:") && e.contains("positive"),
+        "{e}"
+    );
+}
+
+#[test]
 fn a_missing_file_is_reported() {
     let out = ib()
         .args(["check", "/nonexistent/case.ron"])

@@ -2,7 +2,7 @@
 
 use crate::case::{
     Case, End, ForceSpec, InflowProfile, InitialVelocity, MassAmount, MassMethod, ShapeSpec,
-    SideSpec, TracerSpec, sides,
+    SideSpec, TetherMotion, TracerSpec, sides,
 };
 use crate::initial::exact_velocity;
 use crate::mass::Mass;
@@ -269,12 +269,25 @@ fn build_structure<const D: usize>(
             ForceSpec::Tethers {
                 points: idx,
                 stiffness,
+                motion,
             } => {
+                let motion = match motion {
+                    TetherMotion::Fixed => TargetMotion::Fixed,
+                    TetherMotion::Shake {
+                        amplitude,
+                        period,
+                        cycles,
+                    } => TargetMotion::Shake {
+                        amplitude: std::array::from_fn(|d| amplitude[d]),
+                        period: period.get(),
+                        cycles: cycles.get(),
+                    },
+                };
                 models.push(Box::new(Tethers::at_points(
                     idx,
                     points,
                     stiffness.get(),
-                    TargetMotion::Fixed,
+                    motion,
                 )?));
             }
         }

@@ -42,6 +42,18 @@ pub enum TargetMotion<const D: usize> {
         /// Phase in radians.
         phase: f64,
     },
+    /// A shake that stops: `displacement(t) = amplitude sin(2 pi t / period)` for
+    /// `0 <= t < cycles period`, then 0 (the targets come back to rest; with whole `cycles`
+    /// the displacement is continuous). A strong, finite perturbation of a structure.
+    Shake {
+        /// Amplitude vector.
+        #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+        amplitude: [f64; D],
+        /// Period, > 0.
+        period: f64,
+        /// Number of periods the shake lasts, > 0.
+        cycles: f64,
+    },
 }
 
 impl<const D: usize> TargetMotion<D> {
@@ -58,6 +70,18 @@ impl<const D: usize> TargetMotion<D> {
             } => {
                 let s = (2.0 * PI * t / period + phase).sin();
                 amplitude.map(|a| a * s)
+            }
+            TargetMotion::Shake {
+                amplitude,
+                period,
+                cycles,
+            } => {
+                if (0.0..cycles * period).contains(&t) {
+                    let s = (2.0 * PI * t / period).sin();
+                    amplitude.map(|a| a * s)
+                } else {
+                    [0.0; D]
+                }
             }
         }
     }
@@ -82,6 +106,17 @@ impl<const D: usize> TargetMotion<D> {
                 }
                 positive(|| "Oscillate.period".into(), period)?;
                 finite(|| "Oscillate.phase".into(), phase)
+            }
+            TargetMotion::Shake {
+                amplitude,
+                period,
+                cycles,
+            } => {
+                for (d, &v) in amplitude.iter().enumerate() {
+                    finite(|| format!("Shake.amplitude[{d}]"), v)?;
+                }
+                positive(|| "Shake.period".into(), period)?;
+                positive(|| "Shake.cycles".into(), cycles)
             }
         }
     }

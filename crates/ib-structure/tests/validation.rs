@@ -202,6 +202,30 @@ fn other_parameter_errors() {
     };
     let err = Tethers::<2>::new(vec![], bad).unwrap_err();
     assert!(err.to_string().contains("Oscillate.period = 0"), "{err}");
+    let bad = TargetMotion::Shake {
+        amplitude: [1.0; 2],
+        period: 0.1,
+        cycles: -1.0,
+    };
+    let err = Tethers::<2>::new(vec![], bad).unwrap_err();
+    assert!(err.to_string().contains("Shake.cycles = -1"), "{err}");
+}
+
+/// A shake follows its sine for `cycles` periods and then rests at the initial target.
+#[test]
+fn shake_stops_after_its_cycles() {
+    let m = TargetMotion::<2>::Shake {
+        amplitude: [0.3, 0.0],
+        period: 0.02,
+        cycles: 2.0,
+    };
+    let d = |t: f64| m.displacement(t)[0];
+    assert!((d(0.005) - 0.3).abs() < 1e-12);
+    assert!((d(0.035) + 0.3).abs() < 1e-12);
+    assert!(d(0.0399).abs() < 0.3 * 2.0 * std::f64::consts::PI * 0.0001 / 0.02 + 1e-12);
+    assert_eq!(d(0.04), 0.0);
+    assert_eq!(d(1.0), 0.0);
+    assert_eq!(m.displacement(0.005)[1], 0.0);
 }
 
 #[test]

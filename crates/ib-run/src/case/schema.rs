@@ -334,12 +334,33 @@ pub enum ForceSpec {
         #[serde(default)]
         initial_curvature: bool,
     },
-    /// Points tied to fixed targets at their initial positions by springs.
+    /// Points tied by springs to targets that start at their initial positions.
     Tethers {
         /// Indices of the tethered points.
         points: Vec<usize>,
         /// Stiffness of each tether.
         stiffness: Positive,
+        /// How the targets move; left out: they stay put.
+        #[serde(default)]
+        motion: TetherMotion,
+    },
+}
+
+/// How tether targets move (all of one `Tethers` entry together).
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+pub enum TetherMotion {
+    /// The targets stay at the points' initial positions.
+    #[default]
+    Fixed,
+    /// The targets shake as `amplitude sin(2 pi t / period)` for `cycles` periods, then
+    /// come back to rest (a strong, finite perturbation).
+    Shake {
+        /// Amplitude vector (one entry per axis).
+        amplitude: Vec<f64>,
+        /// Period.
+        period: Positive,
+        /// How many periods the shake lasts.
+        cycles: Positive,
     },
 }
 

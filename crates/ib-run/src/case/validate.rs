@@ -1,6 +1,8 @@
 //! Checks across fields of a parsed case: dimensions, domain, kernel support, names, indices.
 
-use super::schema::{Case, ForceSpec, InitialVelocity, ShapeSpec, SideSpec, TracerSpec};
+use super::schema::{
+    Case, ForceSpec, InitialVelocity, ShapeSpec, SideSpec, TetherMotion, TracerSpec,
+};
 use super::validate_flow::sides;
 
 /// One problem found in a case: the field path, a text to find it by in the source, and why.
@@ -287,6 +289,17 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             }
         }
         for (m, f) in s.forces.iter().enumerate() {
+            if let ForceSpec::Tethers {
+                motion: TetherMotion::Shake { amplitude, .. },
+                ..
+            } = f
+            {
+                check_vec(
+                    &format!("forces[{m}].motion.amplitude"),
+                    "amplitude",
+                    amplitude,
+                )?;
+            }
             if let ForceSpec::Tethers { points, .. } = f {
                 let n = shape_point_count(&s.shape);
                 if let Some(&bad) = points.iter().find(|&&p| p >= n) {
