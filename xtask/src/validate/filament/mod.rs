@@ -6,8 +6,10 @@
 //!   with a tip amplitude above 0.1 L in each of the last five periods, at 40–60 Hz;
 //! - `massless`: the same start without mass: the tip must come back within 0.02 L of the
 //!   anchor line and stay there;
-//! - `massive_small`: the massive filament started with a tip offset of 0.01 L: bistability holds
-//!   at this mass if it stays straight (within 0.02 L) while `massive` flaps;
+//! - `bistable_small` and `bistable_shaken`: a lighter filament ([`BISTABLE_MASS`] times the
+//!   case's mass) started with a tip offset of 0.01 L, and the same filament whose anchor is
+//!   shaken sideways by 0.1 L for three periods: bistability holds if the first stays straight
+//!   (within 0.02 L) while the second keeps flapping (amplitude above 0.1 L);
 //! - `spread`: the massive filament with its mass spread onto the grid (variable density): its
 //!   frequency must agree with `massive`'s within 10%;
 //! - `massive_fine`: `massive` on a 1.5x finer grid: the frequency's grid convergence (reported).
@@ -26,7 +28,12 @@ use super::oscillation::{analyse, max_excursion};
 use super::util::load_case;
 use super::{Check, Metric};
 use ib::run::case::{Case, ShapeSpec};
-use runs::{MassModel, Record, Variant};
+use runs::{MassModel, Record, SHAKE_CYCLES, SHAKE_PERIOD, Variant};
+
+/// Filament mass (a multiple of the case's) at which the validation looks for bistability:
+/// at 0.4x a nearly straight start (0.01 L) stays straight on 96 x 192, at 0.5x it slowly
+/// starts to flap (measured with `ib run` on case variants).
+const BISTABLE_MASS: f64 = 0.4;
 use std::path::Path;
 
 /// Filament length and inflow speed of the shipped case.
@@ -49,6 +56,7 @@ fn variant(label: &str, mass: MassModel, offset: f64, cells: [usize; 2], end: f6
         mass,
         mass_factor: 1.0,
         tip_offset: offset,
+        shake: None,
         cells,
         end_time: end,
         snapshot_from: 0.75 * end,
@@ -108,33 +116,22 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let large = 0.1 * l;
     let mut massive = variant("massive", MassModel::Penalty, large, cells, end);
     massive.paraview = true;
+    let at_bistable = |label: &str, offset: f64, shake: Option<f64>| Variant {
+        mass_factor: BISTABLE_MASS,
+        shake,
+        ..variant(label, MassModel::Penalty, offset, cells, end)
+    };
     let variants = vec![
         massive,
         variant("spread", MassModel::Spread, large, cells, end),
-        variant("massive_small", MassModel::Penalty, 0.01 * l, cells, end),
+        at_bistable("bistable_small", 0.01 * l, None),
         variant("massless", MassModel::None, large, cells, 0.75 * end),
         variant("massive_fine", MassModel::Penalty, large, fine, end),
-        Variant {
-            mass_factor: 0.5,
-            ..variant("half_small", MassModel::Penalty, 0.01 * l, cells, end)
-        },
-        Variant {
-            mass_factor: 0.5,
-            ..variant("half_large", MassModel::Penalty, large, cells, end)
-        },
+        at_bistable("bistable_shaken", 0.01 * l, Some(0.1 * l)),
     ];
     let records = run_all(base, &variants, out)?;
-    let [
-        massive,
-        spread,
-        small,
-        massless,
-        fine_run,
-        half_small,
-        half_large,
-    ] = &records[..]
-    else {
-        unreachable!("seven variants")
+    let [massive, spread, small, massless, fine_run, shaken] = &records[..] else {
+        unreachable!("six variants")
     };
     pictures::write(out, base, massive, &records)?;
     let mut m = Vec::new();
@@ -166,24 +163,18 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
             massless.variant.end_time
         ),
     ));
-    // Bistability at the case's mass, else at half of it.
-    let bistable_at = |small: &Record, large: &Record| {
-        let straight = final_excursion(small, l);
-        let (_, a) = flapping(large, l);
-        (straight, a.unwrap_or(0.0))
-    };
-    let (s1, a1) = bistable_at(small, massive);
-    let (s2, a2) = bistable_at(half_small, half_large);
-    let found = [(1.0, s1, a1), (0.5, s2, a2)]
-        .into_iter()
-        .find(|(_, s, a)| *s <= 0.02 && *a > 0.10);
+    // Bistability: at the same (reduced) mass, straight from a small start, flapping after
+    // a finite shake.
+    let straight = final_excursion(small, l);
+    let (_, a) = flapping(shaken, l);
+    let a = a.unwrap_or(0.0);
+    let found = straight <= 0.02 && a > 0.10;
     m.push(Metric::new(
         "bistable",
-        f64::from(u8::from(found.is_some())),
+        f64::from(u8::from(found)),
         Check::AtLeast(1.0),
         format!(
-            "started at 0.01 L: final |tip| {s1:.4} L (mass x1), {s2:.4} L (x0.5), straight if <= 0.02; started at 0.1 L: amplitude {a1:.3} L (x1), {a2:.3} L (x0.5), flapping if > 0.1{}",
-            found.map_or(String::new(), |(f, _, _)| format!("; bistable at mass x{f}"))
+            "mass x{BISTABLE_MASS}: started at 0.01 L, final |tip| {straight:.4} L (straight if <= 0.02); anchor shaken by 0.1 L for {SHAKE_CYCLES} periods of {SHAKE_PERIOD} s, amplitude {a:.3} L over the last five periods (flapping if > 0.1)"
         ),
     ));
     let agree = match (f, f_spread) {

@@ -4,7 +4,7 @@
 use crate::validate::util::{polyline_length, positive};
 use anyhow::Context;
 use ib::grid::ops::vorticity;
-use ib::run::case::{Case, MassAmount, MassMethod, ShapeSpec};
+use ib::run::case::{Case, ForceSpec, MassAmount, MassMethod, ShapeSpec, TetherMotion};
 use ib::run::{RunOptions, Silent, Simulation, build, run_built_with};
 use std::path::Path;
 use std::time::Instant;
@@ -20,6 +20,11 @@ pub enum MassModel {
     Spread,
 }
 
+/// Period of the anchor shake (about the flapping period of the shipped filament).
+pub const SHAKE_PERIOD: f64 = 0.022;
+/// Number of periods the anchor shakes.
+pub const SHAKE_CYCLES: f64 = 3.0;
+
 /// A variant of the shipped case.
 #[derive(Clone, Debug)]
 pub struct Variant {
@@ -31,6 +36,9 @@ pub struct Variant {
     pub mass_factor: f64,
     /// Lateral offset of the tip from the anchor at the start (the filament starts straight).
     pub tip_offset: f64,
+    /// A finite perturbation: the anchor's tether target shakes sideways with this amplitude
+    /// at [`SHAKE_PERIOD`] for [`SHAKE_CYCLES`] periods, then stays put.
+    pub shake: Option<f64>,
     /// Grid cells.
     pub cells: [usize; 2],
     /// Final time.
@@ -107,6 +115,21 @@ pub fn variant_case(base: &Case, v: &Variant) -> anyhow::Result<Case> {
         start[0] + v.tip_offset,
         start[1] - (length * length - v.tip_offset * v.tip_offset).sqrt(),
     ];
+    if let Some(a) = v.shake {
+        let tether = s
+            .forces
+            .iter_mut()
+            .find_map(|f| match f {
+                ForceSpec::Tethers { points, motion, .. } if points.contains(&0) => Some(motion),
+                _ => None,
+            })
+            .context("the filament's anchor (point 0) is tethered")?;
+        *tether = TetherMotion::Shake {
+            amplitude: vec![a, 0.0],
+            period: positive(SHAKE_PERIOD),
+            cycles: positive(SHAKE_CYCLES),
+        };
+    }
     match v.mass {
         MassModel::None => s.mass = None,
         MassModel::Penalty | MassModel::Spread => {
