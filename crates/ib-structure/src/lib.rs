@@ -1,7 +1,8 @@
 //! # ib-structure: Lagrangian structures of the immersed boundary method
 //!
 //! Points `X_k` in `D = 2` or `3` dimensions (`[f64; D]`, one generic code path), their
-//! [`Topology`], builders of common shapes ([`builders`]) and elastic [`ForceModel`]s, each
+//! [`Topology`], builders of common shapes and of Peskin's left heart ([`builders`],
+//! [`builders::heart`]) and elastic [`ForceModel`]s, each
 //! defined by an energy `E(X, t)` whose negative gradient is the force. A [`Structure`] bundles
 //! reference points, topology and models, and computes the diagnostics a run reports
 //! (enclosed area or volume, extents).
@@ -95,7 +96,7 @@ pub use error::StructureError;
 pub use model::ForceModel;
 pub use penalty::{CurveEnds, Ghost, PenaltyMass};
 pub use springs::{Link, RestLength, SpringLaw, Springs};
-pub use structure::{Structure, extents};
+pub use structure::{Structure, closed_surface_volume, extents};
 pub use tethers::{TargetMotion, Tether, Tethers};
 pub use time_function::TimeFunction;
 pub use topology::Topology;

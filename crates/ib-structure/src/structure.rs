@@ -182,18 +182,7 @@ impl<const D: usize> Structure<D> {
             Topology::Surface {
                 triangles,
                 closed: true,
-            } if D == 3 => {
-                let o = x[0];
-                let mut v6 = 0.0;
-                for &[a, b, c] in triangles {
-                    let pa = to3(&sub(&x[a], &o));
-                    let pb = to3(&sub(&x[b], &o));
-                    let pc = to3(&sub(&x[c], &o));
-                    let bc = cross(pb, pc);
-                    v6 += pa[0] * bc[0] + pa[1] * bc[1] + pa[2] * bc[2];
-                }
-                Some(v6 / 6.0)
-            }
+            } if D == 3 => Some(surface_volume(x, triangles)),
             _ => None,
         }
     }
@@ -202,6 +191,38 @@ impl<const D: usize> Structure<D> {
     pub fn extents(&self, x: &[[f64; D]]) -> [f64; D] {
         extents(x)
     }
+}
+
+/// `1/6 sum_triangles (X_a - o) . ((X_b - o) x (X_c - o))` with `o = x[0]` (0 for no points).
+fn surface_volume<const D: usize>(x: &[[f64; D]], triangles: &[[usize; 3]]) -> f64 {
+    let Some(&o) = x.first() else {
+        return 0.0;
+    };
+    let mut v6 = 0.0;
+    for &[a, b, c] in triangles {
+        let pa = to3(&sub(&x[a], &o));
+        let pb = to3(&sub(&x[b], &o));
+        let pc = to3(&sub(&x[c], &o));
+        let bc = cross(pb, pc);
+        v6 += pa[0] * bc[0] + pa[1] * bc[1] + pa[2] * bc[2];
+    }
+    v6 / 6.0
+}
+
+/// The signed volume enclosed by the triangles `[a, b, c]` over the points `x`, by the
+/// divergence theorem: `V = 1/6 sum_triangles X_a . (X_b x X_c)`, positive when the triangles
+/// form a closed surface oriented outward (counterclockwise seen from outside). The same
+/// formula as [`Structure::enclosed_measure`] (computed relative to `x[0]`, which changes
+/// nothing for a closed surface and limits cancellation); the triangles may use any subset of
+/// the points. For a surface that is not closed the result depends on the origin and means
+/// nothing.
+///
+/// # Panics
+///
+/// If a triangle refers to a point outside `x`.
+#[track_caller]
+pub fn closed_surface_volume(x: &[[f64; 3]], triangles: &[[usize; 3]]) -> f64 {
+    surface_volume(x, triangles)
 }
 
 /// The extent `max - min` of the points `x` along each axis (zero for no points).

@@ -114,6 +114,50 @@ impl TimeFunction {
         }
     }
 
+    /// The function `offset + gain s(t)`, of the same kind as `self`.
+    ///
+    /// Every variant is affine in its value parameters, so the result is exact: a constant
+    /// maps to a constant, a sinusoid's `mean` and `amplitude`, a ramp's `from` and `to` and an
+    /// activation's `rest` and `active` are mapped; the timing parameters are unchanged. This
+    /// is how one activation level `a(t)` in `[0, 1]` drives both the stiffness multiplier
+    /// `1 + (kappa - 1) a(t)` and the rest-length multiplier `1 - epsilon a(t)` of a muscle.
+    pub fn affine(&self, offset: f64, gain: f64) -> TimeFunction {
+        let map = |v: f64| offset + gain * v;
+        match *self {
+            TimeFunction::Constant(c) => TimeFunction::Constant(map(c)),
+            TimeFunction::Sinusoid {
+                mean,
+                amplitude,
+                period,
+                phase,
+            } => TimeFunction::Sinusoid {
+                mean: map(mean),
+                amplitude: gain * amplitude,
+                period,
+                phase,
+            },
+            TimeFunction::Ramp { from, to, t0, t1 } => TimeFunction::Ramp {
+                from: map(from),
+                to: map(to),
+                t0,
+                t1,
+            },
+            TimeFunction::Activation {
+                period,
+                onset,
+                duration,
+                rest,
+                active,
+            } => TimeFunction::Activation {
+                period,
+                onset,
+                duration,
+                rest: map(rest),
+                active: map(active),
+            },
+        }
+    }
+
     /// The smallest and largest values `s(t)` takes over all `t`, as `[min, max]`.
     pub fn range(&self) -> [f64; 2] {
         let sorted = |a: f64, b: f64| if a <= b { [a, b] } else { [b, a] };

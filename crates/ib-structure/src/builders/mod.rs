@@ -8,6 +8,7 @@
 //! | [`tube`] | 3 | open surface | `n_around x n_along` rings, outward triangles |
 //! | [`sheet`] | any | open surface | `n1 x n2` grid of a parallelogram |
 //! | [`lattice`] | any | volume | `dims[0] x ... x dims[D-1]` points |
+//! | [`left_heart`] | 3 | six parts of open surfaces | Peskin's left heart, see [`heart`] |
 //!
 //! Point counts are chosen by the caller; for example IBAMR's ellipse-to-circle test uses a
 //! closed curve of `N_b ~ 3 x 2 pi R / h` points so that the spacing is about `h/3`.
@@ -15,11 +16,13 @@
 //! offending one.
 
 mod curves;
+pub mod heart;
 mod icosphere;
 mod lattice;
 mod surfaces;
 
 pub use curves::{circle, ellipse, segment};
+pub use heart::{LeftHeart, LeftHeartParams, left_heart};
 pub use icosphere::{ellipsoid, sphere};
 pub use lattice::lattice;
 pub use surfaces::{sheet, tube};

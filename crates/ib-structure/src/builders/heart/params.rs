@@ -1,0 +1,351 @@
+//! Parameters of the left-heart builder, their defaults (adult human, CGS) and their checks.
+
+use crate::{StructureError, TimeFunction};
+
+/// Why [`left_heart`](super::left_heart) rejected its parameters or could not build the
+/// geometry. Every variant names the offending field, the value and what is allowed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum HeartError {
+    /// A parameter lies outside its allowed set.
+    #[error("{field} = {value} is not allowed: expected {allowed}")]
+    InvalidParameter {
+        /// The parameter, as its path in [`LeftHeartParams`] (`ventricle.radius`).
+        field: String,
+        /// The value found.
+        value: f64,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// The parameters are valid one by one but the parts do not fit together (the valve rings
+    /// do not fit in the ventricle's base, a vein does not fit in the atrial roof...).
+    #[error("{field} = {value} does not fit: {problem}")]
+    Geometry {
+        /// The parameter to change.
+        field: String,
+        /// Its value.
+        value: f64,
+        /// What does not fit, with the limit.
+        problem: String,
+    },
+    /// A flat membrane could not be triangulated (a bug or a degenerate geometry).
+    #[error("{part}: {problem}")]
+    Mesh {
+        /// The part and membrane.
+        part: String,
+        /// What went wrong.
+        problem: String,
+    },
+    /// A force model rejected its input.
+    #[error(transparent)]
+    Structure(#[from] StructureError),
+}
+
+/// Stiffness and activation of a muscular wall (left ventricle or left atrium).
+///
+/// Each layer of the wall is a membrane: fibers with membrane stiffness `fiber_stiffness`
+/// (tension per unit width per unit strain, dyn/cm) reinforced by weaker cross-fiber links.
+/// With the activation level `a(t)` in `[0, 1]` (the chamber's `*_activation` time function) a
+/// fiber spring of rest length `l0` and stiffness `k0` has
+///
+/// ```text
+/// stiffness   k(t) = k0 (1 + (active_stiffness_factor - 1) a(t))
+/// rest length r(t) = l0 (1 - active_shortening a(t))
+/// ```
+///
+/// so at full activation and at its reference length a layer carries the active tension
+/// `fiber_stiffness * active_stiffness_factor * active_shortening` per unit width.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct MuscleParams {
+    /// Passive fiber membrane stiffness of one layer, dyn/cm, > 0.
+    pub fiber_stiffness: f64,
+    /// Cross-fiber membrane stiffness of one layer, dyn/cm, > 0.
+    pub cross_stiffness: f64,
+    /// Stiffness multiplier at full activation, >= 1.
+    pub active_stiffness_factor: f64,
+    /// Relative shortening of the fiber rest length at full activation, in `[0, 1)`.
+    pub active_shortening: f64,
+    /// Transverse (through-the-wall) modulus of the radial links tying the layers, dyn/cm^2,
+    /// > 0: a link from a point of area `A` with length `l` has stiffness `modulus A / l`.
+    pub radial_modulus: f64,
+}
+
+/// The left ventricle: nested truncated prolate spheroids, open at the base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct VentricleParams {
+    /// Endocardial equatorial semi-axis `a`, cm.
+    pub radius: f64,
+    /// Endocardial polar semi-axis `c` (centre to apex), cm, > `radius`.
+    pub half_length: f64,
+    /// Height of the base plane above the equator, as a fraction `xi` of `half_length`, in
+    /// `(-0.5, 0.8)`.
+    pub base_fraction: f64,
+    /// Wall thickness, cm: layer `j` of `n` has semi-axes `a + j t/(n-1)`, `c + j t/(n-1)`.
+    pub wall_thickness: f64,
+    /// Number of layers through the wall, in `[3, 16]`.
+    pub layers: usize,
+    /// Fiber helix angle on the endocardium, degrees in `[-80, 80]`.
+    pub helix_endocardium: f64,
+    /// Fiber helix angle on the epicardium, degrees in `[-80, 80]`.
+    pub helix_epicardium: f64,
+    /// Radius of the apical caps (circumferential fibers) as a fraction of each layer's `a`,
+    /// in `[0.2, 0.7]`.
+    pub apex_cap_fraction: f64,
+    /// Clearance between each valve ring and the base rim, cm, > 0.
+    pub ring_margin: f64,
+    /// Muscle stiffness and activation gain.
+    pub muscle: MuscleParams,
+    /// Membrane stiffness of the fibrous base plate around the rings, dyn/cm, > 0.
+    pub base_stiffness: f64,
+    /// Fiber stiffness of the mitral and aortic annuli (the ring loops in the base), dyn/cm.
+    pub annulus_stiffness: f64,
+}
+
+/// The left atrium: a sphere, truncated by a flat roof, on a neck that rises from the mitral
+/// ring; two layers on the spherical body, one on the neck.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct AtriumParams {
+    /// Radius of the spherical body (inner layer), cm.
+    pub radius: f64,
+    /// Radius of the body's lower section, where the neck joins it, cm, in `(ring, radius)`.
+    pub neck_top_radius: f64,
+    /// Height of the neck above the base plane, cm, > 0.
+    pub neck_height: f64,
+    /// Radius of the flat roof that carries the pulmonary veins, cm, < `radius`.
+    pub roof_radius: f64,
+    /// Wall thickness of the body (distance between the two layers), cm, > 0.
+    pub wall_thickness: f64,
+    /// Clearance between the outer layer and the aorta, cm, > 0.
+    pub aorta_clearance: f64,
+    /// Muscle stiffness and activation gain.
+    pub muscle: MuscleParams,
+    /// Membrane stiffness of the roof, dyn/cm, > 0.
+    pub roof_stiffness: f64,
+}
+
+/// The mitral valve: an anterior and a posterior leaflet hanging from the mitral ring, tied by
+/// chordae to two papillary tips.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct MitralValveParams {
+    /// Ring (annulus) radius, cm.
+    pub ring_radius: f64,
+    /// Angular span of the anterior leaflet's attachment, degrees in `[60, 180]`.
+    pub anterior_span: f64,
+    /// Anterior leaflet length from the ring to the middle of its free edge, cm.
+    pub anterior_length: f64,
+    /// Posterior leaflet length from the ring to the middle of its free edge, cm.
+    pub posterior_length: f64,
+    /// Leaflet length at the commissures, cm, <= both lengths.
+    pub commissure_length: f64,
+    /// Free-edge radius as a fraction of the ring radius (the open funnel), in `[0.5, 1]`.
+    pub free_edge_fraction: f64,
+    /// Width of the commissural slits at the free edge, in units of `spacing`, in `[0, 4]`.
+    pub commissure_gap: f64,
+    /// Depth of the papillary tips below the base plane, cm, > the longer leaflet.
+    pub papillary_depth: f64,
+    /// Horizontal distance of the papillary tips from the mitral axis (under the commissures),
+    /// as a fraction of the ring radius, in `[0, 1.5]`.
+    pub papillary_offset: f64,
+    /// Circumferential fiber membrane stiffness, dyn/cm.
+    pub fiber_stiffness: f64,
+    /// Radial fiber membrane stiffness, dyn/cm.
+    pub cross_stiffness: f64,
+    /// Total stiffness of all chordae together, dyn/cm (shared equally among them).
+    pub chordae_stiffness: f64,
+    /// Stiffness of the tether holding each papillary tip at its (fixed) target, dyn/cm.
+    pub papillary_stiffness: f64,
+}
+
+/// The aortic valve: three cusps in the aortic ring, closed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct AorticValveParams {
+    /// Ring (annulus) radius, cm; also the aorta's radius.
+    pub ring_radius: f64,
+    /// Depth of each cusp's belly below the ring plane, as a fraction of the ring radius, in
+    /// `[0, 1]`.
+    pub belly_depth: f64,
+    /// Gap between the free edges of neighbouring cusps, in units of `spacing`, in `(0, 4]`.
+    pub coaptation_gap: f64,
+    /// Circumferential fiber membrane stiffness, dyn/cm.
+    pub fiber_stiffness: f64,
+    /// Radial membrane stiffness, dyn/cm.
+    pub cross_stiffness: f64,
+}
+
+/// A capped vessel (the ascending aorta).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct AortaParams {
+    /// Length from the aortic ring to the cap, cm.
+    pub length: f64,
+    /// Circumferential fiber membrane stiffness, dyn/cm.
+    pub fiber_stiffness: f64,
+    /// Axial membrane stiffness, dyn/cm.
+    pub cross_stiffness: f64,
+}
+
+/// The pulmonary veins: vertical capped tubes on the atrial roof.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct PulmonaryVeinParams {
+    /// Number of veins, 2 or 4.
+    pub count: usize,
+    /// Radius, cm.
+    pub radius: f64,
+    /// Length from the roof to the cap, cm.
+    pub length: f64,
+    /// Circumferential fiber membrane stiffness, dyn/cm.
+    pub fiber_stiffness: f64,
+    /// Axial membrane stiffness, dyn/cm.
+    pub cross_stiffness: f64,
+}
+
+/// Parameters of [`left_heart`](super::left_heart). CGS units (cm, g, s; stiffness in dyn/cm,
+/// moduli in dyn/cm^2), angles in degrees. The defaults and their justification are in the
+/// [module documentation](super).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct LeftHeartParams {
+    /// Target distance between neighbouring points along and across fibers, cm. Pass `h/2`
+    /// for a grid of spacing `h` (Peskin's rule against leaks).
+    pub spacing: f64,
+    /// Centre of the heart's bounding box, cm.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    pub center: [f64; 3],
+    /// Left ventricle.
+    pub ventricle: VentricleParams,
+    /// Left atrium.
+    pub atrium: AtriumParams,
+    /// Mitral valve.
+    pub mitral_valve: MitralValveParams,
+    /// Aortic valve.
+    pub aortic_valve: AorticValveParams,
+    /// Ascending aorta.
+    pub aorta: AortaParams,
+    /// Pulmonary veins.
+    pub pulmonary_veins: PulmonaryVeinParams,
+    /// Ventricular activation level `a(t)`, with values in `[0, 1]`.
+    pub ventricle_activation: TimeFunction,
+    /// Atrial activation level `a(t)`, with values in `[0, 1]`.
+    pub atrium_activation: TimeFunction,
+}
+
+/// Heart period at 72 beats per minute, s.
+pub const HEART_PERIOD: f64 = 60.0 / 72.0;
+
+impl Default for LeftHeartParams {
+    fn default() -> Self {
+        let ventricle_muscle = MuscleParams {
+            fiber_stiffness: 3.0e5,
+            cross_stiffness: 7.5e4,
+            active_stiffness_factor: 2.0,
+            active_shortening: 0.3,
+            radial_modulus: 5.0e5,
+        };
+        let atrium_muscle = MuscleParams {
+            fiber_stiffness: 5.0e4,
+            cross_stiffness: 1.25e4,
+            active_stiffness_factor: 2.0,
+            active_shortening: 0.3,
+            radial_modulus: 1.0e5,
+        };
+        LeftHeartParams {
+            spacing: 0.125,
+            center: [8.0; 3],
+            ventricle: VentricleParams {
+                radius: 2.7,
+                half_length: 5.4,
+                base_fraction: 0.25,
+                wall_thickness: 0.9,
+                layers: 3,
+                helix_endocardium: 60.0,
+                helix_epicardium: -60.0,
+                apex_cap_fraction: 0.4,
+                ring_margin: 0.15,
+                muscle: ventricle_muscle,
+                base_stiffness: 1.0e6,
+                annulus_stiffness: 2.0e6,
+            },
+            atrium: AtriumParams {
+                radius: 2.1,
+                neck_top_radius: 1.6,
+                neck_height: 0.6,
+                roof_radius: 1.75,
+                wall_thickness: 0.25,
+                aorta_clearance: 0.25,
+                muscle: atrium_muscle,
+                roof_stiffness: 2.0e5,
+            },
+            mitral_valve: MitralValveParams {
+                ring_radius: 1.3,
+                anterior_span: 120.0,
+                anterior_length: 2.0,
+                posterior_length: 1.3,
+                commissure_length: 0.6,
+                free_edge_fraction: 0.85,
+                commissure_gap: 1.0,
+                papillary_depth: 3.3,
+                papillary_offset: 0.9,
+                fiber_stiffness: 2.0e6,
+                cross_stiffness: 5.0e5,
+                chordae_stiffness: 6.0e6,
+                papillary_stiffness: 1.0e7,
+            },
+            aortic_valve: AorticValveParams {
+                ring_radius: 1.0,
+                belly_depth: 0.4,
+                coaptation_gap: 1.0,
+                fiber_stiffness: 2.0e6,
+                cross_stiffness: 5.0e5,
+            },
+            aorta: AortaParams {
+                length: 4.5,
+                fiber_stiffness: 1.0e6,
+                cross_stiffness: 5.0e5,
+            },
+            pulmonary_veins: PulmonaryVeinParams {
+                count: 4,
+                radius: 0.55,
+                length: 1.5,
+                fiber_stiffness: 2.0e5,
+                cross_stiffness: 1.0e5,
+            },
+            ventricle_activation: TimeFunction::Activation {
+                period: HEART_PERIOD,
+                onset: 0.16,
+                duration: 0.40,
+                rest: 0.0,
+                active: 1.0,
+            },
+            atrium_activation: TimeFunction::Activation {
+                period: HEART_PERIOD,
+                onset: 0.02,
+                duration: 0.15,
+                rest: 0.0,
+                active: 1.0,
+            },
+        }
+    }
+}
+
+/// The helix angle (degrees) of layer `j` of `n`, linear from endocardium to epicardium.
+pub(crate) fn layer_helix(v: &VentricleParams, j: usize) -> f64 {
+    let f = j as f64 / (v.layers - 1) as f64;
+    v.helix_endocardium + (v.helix_epicardium - v.helix_endocardium) * f
+}
+
+/// Smallest nonzero helix angle magnitude, degrees (rows get `1/sin|alpha|` times denser).
+pub(crate) const MIN_HELIX: f64 = 5.0;

@@ -1,0 +1,394 @@
+//! The left-heart builder's geometry: spacing (no leaks), the fiber helix law, cavity
+//! volumes, placement in the box, rings and joints, clearances, point counts.
+
+mod common;
+mod heart_util;
+
+use heart_util::*;
+use ib_structure::builders::heart::{
+    LeftHeartParams, cavity_volume, cavity_volume_gradient, left_heart, truncated_spheroid_volume,
+};
+use ib_structure::{Topology, builders, closed_surface_volume};
+
+#[test]
+fn every_link_of_every_sheet_is_at_most_the_spacing() {
+    let h = heart();
+    let s = LeftHeartParams::default().spacing;
+    let mut report = Vec::new();
+    for part in h.parts() {
+        let x = part.structure.points();
+        let (mut fib, mut crs) = (0.0f64, 0.0f64);
+        for sheet in &part.sheets {
+            for e in &sheet.fibers {
+                fib = fib.max(dist(x[e[0]], x[e[1]]) / s);
+            }
+            for e in &sheet.cross {
+                crs = crs.max(dist(x[e[0]], x[e[1]]) / s);
+            }
+            // Every triangle edge is a fiber or a cross link of some sheet of the part.
+            assert!(!sheet.triangles.is_empty(), "{}: empty sheet", sheet.name);
+        }
+        report.push(format!(
+            "{}: fibers <= {fib:.3} s, cross <= {crs:.3} s",
+            part.id.name()
+        ));
+        assert!(
+            fib <= 1.05 && crs <= 1.05,
+            "{}: fiber {fib} s, cross {crs} s",
+            part.id.name()
+        );
+        let mut edges: Vec<[usize; 2]> = part.structure.edges();
+        let mut listed: Vec<[usize; 2]> = part
+            .sheets
+            .iter()
+            .flat_map(|sh| sh.fibers.iter().chain(&sh.cross).copied())
+            .collect();
+        edges.sort_unstable();
+        listed.sort_unstable();
+        assert_eq!(
+            edges,
+            listed,
+            "{}: triangle edges vs classified links",
+            part.id.name()
+        );
+    }
+    eprintln!("spacing (default, s = {s}):\n  {}", report.join("\n  "));
+}
+
+#[test]
+fn fibers_follow_the_transmural_helix_law() {
+    let h = heart();
+    let p = LeftHeartParams::default();
+    let v = &p.ventricle;
+    let lv = &h.ventricle;
+    let x = lv.structure.points();
+    let axis = h.landmarks.ventricle_gauge;
+    let layers: Vec<_> = lv
+        .sheets
+        .iter()
+        .filter(|sh| sh.helix_angle.is_some())
+        .collect();
+    assert_eq!(layers.len(), v.layers);
+    for (j, sheet) in layers.iter().enumerate() {
+        let law = v.helix_endocardium
+            + (v.helix_epicardium - v.helix_endocardium) * j as f64 / (v.layers - 1) as f64;
+        assert_eq!(sheet.helix_angle, Some(law));
+        let normals = vertex_normals(x, &sheet.triangles);
+        let (mut worst, mut sum, mut n) = (0.0f64, 0.0, 0);
+        for &[a, b] in &sheet.fibers {
+            let t = sub(x[b], x[a]);
+            let mid: [f64; 3] = std::array::from_fn(|d| 0.5 * (x[a][d] + x[b][d]));
+            let r = unit([mid[0] - axis[0], mid[1] - axis[1], 0.0]);
+            let e_c = [-r[1], r[0], 0.0]; // z x r: counterclockwise seen from the base
+            let nrm = unit(std::array::from_fn(|d| normals[a][d] + normals[b][d]));
+            assert!(dot(nrm, r) > 0.0, "outward normals");
+            let e_l = unit(cross(nrm, e_c)); // along the meridian, towards the base
+            assert!(e_l[2] > -1e-9);
+            let mut alpha = dot(t, e_l).atan2(dot(t, e_c)).to_degrees();
+            if alpha > 90.0 {
+                alpha -= 180.0;
+            } else if alpha <= -90.0 {
+                alpha += 180.0;
+            }
+            worst = worst.max((alpha - law).abs());
+            sum += alpha;
+            n += 1;
+        }
+        eprintln!(
+            "layer {j}: prescribed {law} deg, measured mean {:.3} deg, max deviation {worst:.3} deg over {n} fibers",
+            sum / n as f64
+        );
+        assert!(worst < 1.5, "layer {j}: helix angle off by {worst} deg");
+        assert!((sum / n as f64 - law).abs() < 0.2);
+    }
+}
+
+#[test]
+fn the_cavity_is_closed_and_its_volume_is_the_truncated_spheroid() {
+    let p = LeftHeartParams::default();
+    let h = heart();
+    let x = h.ventricle.structure.points();
+    let tris = &h.ventricle_cavity;
+    Topology::Surface {
+        triangles: tris.clone(),
+        closed: true,
+    }
+    .validate(x.len(), 3)
+    .unwrap();
+    let exact = p.ventricle_cavity_volume();
+    let v = p.ventricle;
+    let z_b = v.base_fraction * v.half_length;
+    assert_eq!(
+        exact,
+        truncated_spheroid_volume(v.radius, v.half_length, z_b)
+    );
+    assert!(
+        (100.0..=150.0).contains(&exact),
+        "default cavity {exact} mL"
+    );
+    let fine = cavity_volume(x, tris) / exact - 1.0;
+    // The polyhedron is inscribed: a little smaller, by O(spacing^2).
+    let mut coarse_p = p;
+    coarse_p.spacing = 0.25;
+    let coarse = left_heart(&coarse_p).unwrap();
+    let c = cavity_volume(
+        coarse.ventricle.structure.points(),
+        &coarse.ventricle_cavity,
+    ) / exact
+        - 1.0;
+    eprintln!(
+        "cavity: exact {exact:.3} mL; relative error {c:.3e} (s = 0.25), {fine:.3e} (s = 0.125), ratio {:.2}",
+        c / fine
+    );
+    assert!(fine < 0.0 && fine > -1e-3);
+    assert!(
+        c / fine > 2.5 && c / fine < 6.0,
+        "second order: ratio {}",
+        c / fine
+    );
+    // The atrial cavity is closed too, and the gauges are inside their cavities.
+    let xa = h.atrium.structure.points();
+    Topology::Surface {
+        triangles: h.atrium_cavity.clone(),
+        closed: true,
+    }
+    .validate(xa.len(), 3)
+    .unwrap();
+    let va = cavity_volume(xa, &h.atrium_cavity);
+    eprintln!("atrial cavity {va:.2} mL");
+    assert!(va > 25.0 && va < 80.0);
+    let w = winding(x, tris, h.landmarks.ventricle_gauge);
+    let wa = winding(xa, &h.atrium_cavity, h.landmarks.atrium_gauge);
+    assert!(
+        (w - 1.0).abs() < 1e-9 && (wa - 1.0).abs() < 1e-9,
+        "winding {w}, {wa}"
+    );
+    assert!(winding(x, tris, h.landmarks.atrium_gauge).abs() < 1e-9);
+}
+
+#[test]
+fn closed_surface_volume_is_the_structure_volume() {
+    let shape = builders::ellipsoid([1.0, -2.0, 0.5], [1.0, 2.0, 3.0], 3).unwrap();
+    let Topology::Surface { triangles, .. } = shape.topology.clone() else {
+        unreachable!()
+    };
+    let x = shape.points.clone();
+    let s = ib_structure::Structure::from_shape("e", shape, vec![]).unwrap();
+    assert_eq!(
+        s.enclosed_measure(&x),
+        Some(closed_surface_volume(&x, &triangles))
+    );
+    // The gradient is the volume's derivative.
+    let g = cavity_volume_gradient(&x, &triangles);
+    let (k, d, eps) = (17, 1, 1e-6);
+    let (mut xp, mut xm) = (x.clone(), x.clone());
+    xp[k][d] += eps;
+    xm[k][d] -= eps;
+    let fd = (cavity_volume(&xp, &triangles) - cavity_volume(&xm, &triangles)) / (2.0 * eps);
+    assert!((fd - g[k][d]).abs() < 1e-8 * g[k][d].abs().max(1.0));
+}
+
+#[test]
+fn the_heart_fits_in_the_box_and_the_landmarks_are_in_place() {
+    let p = LeftHeartParams::default();
+    let h = heart();
+    let s = p.spacing;
+    // Kernel support (2h = 4s) from the faces of [0, 16]^3.
+    let (lo_lim, hi_lim) = (4.0 * s, 16.0 - 4.0 * s);
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for part in h.parts() {
+        for q in part.structure.points() {
+            for d in 0..3 {
+                assert!(
+                    q[d] > lo_lim && q[d] < hi_lim,
+                    "{} at {q:?}",
+                    part.id.name()
+                );
+                lo[d] = lo[d].min(q[d]);
+                hi[d] = hi[d].max(q[d]);
+            }
+        }
+    }
+    for d in 0..3 {
+        assert!((0.5 * (lo[d] + hi[d]) - p.center[d]).abs() < 1e-12);
+    }
+    eprintln!("bounding box {lo:?} .. {hi:?}");
+    let lm = &h.landmarks;
+    // The aorta gauge and sink, the vein sources: inside their tubes, below the caps.
+    let ao = h.aorta.structure.points();
+    let c = lm.aortic_ring.center;
+    for q in [lm.aorta_gauge, lm.aorta_sink] {
+        assert!(dist([q[0], q[1], 0.0], [c[0], c[1], 0.0]) < 0.5 * lm.aortic_ring.radius);
+        let top = ao.iter().map(|a| a[2]).fold(f64::NEG_INFINITY, f64::max);
+        assert!(q[2] > c[2] + s && q[2] < top - s);
+    }
+    assert_eq!(lm.vein_sources.len(), p.pulmonary_veins.count);
+    let pv = h.pulmonary_veins.structure.points();
+    for q in &lm.vein_sources {
+        let near = pv.iter().filter(|a| {
+            dist([a[0], a[1], 0.0], [q[0], q[1], 0.0]) < p.pulmonary_veins.radius + 1e-9
+        });
+        let top = near.map(|a| a[2]).fold(f64::NEG_INFINITY, f64::max);
+        assert!(q[2] < top - 0.25 * p.pulmonary_veins.radius);
+        assert!(
+            q[2] > h
+                .atrium
+                .structure
+                .points()
+                .iter()
+                .map(|a| a[2])
+                .fold(f64::NEG_INFINITY, f64::max)
+        );
+    }
+    // The papillary tips are tethered and every chorda runs from a free edge down to a tip.
+    let mv = &h.mitral_valve;
+    assert_eq!(mv.tethered, lm.papillary_tips.to_vec());
+    let xm = mv.structure.points();
+    for &[f, tip] in &mv.chordae {
+        assert!(lm.papillary_tips.contains(&tip));
+        assert!(xm[f][2] > xm[tip][2] + s && xm[f][2] < lm.mitral_ring.center[2]);
+    }
+    assert!(
+        winding(
+            h.ventricle.structure.points(),
+            &h.ventricle_cavity,
+            xm[lm.papillary_tips[0]]
+        ) > 0.999
+    );
+}
+
+#[test]
+fn rings_are_closed_loops_and_the_parts_are_joined_at_them() {
+    let p = LeftHeartParams::default();
+    let h = heart();
+    let s = p.spacing;
+    for joint in &h.joints {
+        let (a, b) = (
+            h.part(joint.parts[0]).structure.points(),
+            h.part(joint.parts[1]).structure.points(),
+        );
+        assert!(!joint.pairs.is_empty());
+        for &[i, j] in &joint.pairs {
+            assert_eq!(a[i], b[j], "{:?}", joint.parts);
+        }
+    }
+    assert_eq!(h.joints.len(), 6 + p.pulmonary_veins.count);
+    for (ring, valve) in [
+        (&h.landmarks.mitral_ring, &h.mitral_valve),
+        (&h.landmarks.aortic_ring, &h.aortic_valve),
+    ] {
+        let lv = h.ventricle.structure.points();
+        let loops = [
+            (lv, &ring.ventricle),
+            (valve.structure.points(), &ring.valve),
+        ];
+        for (x, lp) in loops {
+            let n = lp.len();
+            for i in 0..n {
+                let (q0, q1) = (x[lp[i]], x[lp[(i + 1) % n]]);
+                assert!(
+                    dist(q0, q1) <= 1.05 * s,
+                    "ring chord {} s",
+                    dist(q0, q1) / s
+                );
+                assert!((dist(q0, ring.center) - ring.radius).abs() < 1e-12);
+                assert!(dot(sub(q0, ring.center), ring.normal).abs() < 1e-12);
+            }
+            // Counterclockwise seen from +z.
+            let turn = cross(sub(x[lp[0]], ring.center), sub(x[lp[n / 4]], ring.center));
+            assert!(turn[2] > 0.0);
+        }
+        // The refined ventricular loop contains the valve's ring points, in order.
+        let coarse: Vec<[f64; 3]> = ring
+            .valve
+            .iter()
+            .map(|&i| valve.structure.points()[i])
+            .collect();
+        let mut it = ring.ventricle.iter().map(|&i| lv[i]);
+        for q in coarse {
+            assert!(it.any(|r| r == q));
+        }
+        // Every ring point of the valve belongs to a leaflet or cusp triangle.
+        let used: std::collections::HashSet<usize> = valve
+            .sheets
+            .iter()
+            .flat_map(|sh| sh.triangles.iter().flatten().copied())
+            .collect();
+        assert!(
+            ring.valve.iter().all(|i| used.contains(i)),
+            "{}",
+            valve.id.name()
+        );
+    }
+    // The cusps of the closed aortic valve nearly meet at the centre.
+    let av = h.aortic_valve.structure.points();
+    let c = h.landmarks.aortic_ring.center;
+    let closest = av
+        .iter()
+        .map(|q| dist([q[0], q[1], 0.0], [c[0], c[1], 0.0]))
+        .fold(f64::INFINITY, f64::min);
+    assert!(closest < s, "cusps reach {closest} from the centre");
+}
+
+#[test]
+fn parts_keep_clear_of_each_other() {
+    let p = LeftHeartParams::default();
+    let h = heart();
+    let s = p.spacing;
+
+    // The leaflets' free edges stay off the ventricular wall, and off the cusps.
+    let mv = h.mitral_valve.structure.points();
+    let free: Vec<[f64; 3]> = h.mitral_valve.chordae.iter().map(|&[f, _]| mv[f]).collect();
+    let endo: Vec<[f64; 3]> = h.ventricle.sheets[0]
+        .triangles
+        .iter()
+        .flatten()
+        .map(|&i| h.ventricle.structure.points()[i])
+        .collect();
+    let d_wall = min_dist(&free, &endo);
+    let d_cusp = min_dist(mv, h.aortic_valve.structure.points());
+    let d_ao = min_dist(h.atrium.structure.points(), h.aorta.structure.points());
+    // The atrium (off its mitral ring) and the ventricle (off its base plate) touch only at
+    // the ring.
+    let ring: std::collections::HashSet<usize> =
+        h.landmarks.mitral_ring.vessel.iter().copied().collect();
+    let la: Vec<[f64; 3]> = h
+        .atrium
+        .structure
+        .points()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !ring.contains(i))
+        .map(|(_, q)| *q)
+        .collect();
+    let walls: Vec<[f64; 3]> = h
+        .ventricle
+        .sheets
+        .iter()
+        .filter(|sh| sh.muscle)
+        .flat_map(|sh| sh.triangles.iter().flatten())
+        .map(|&i| h.ventricle.structure.points()[i])
+        .collect();
+    let d_lv = min_dist(&la, &walls);
+    eprintln!(
+        "clearances: free edge to endocardium {d_wall:.3}, leaflets to cusps {d_cusp:.3}, \
+         atrium to aorta {d_ao:.3}, atrium to ventricular walls {d_lv:.3} cm"
+    );
+    assert!(d_wall > 2.0 * s);
+    assert!(d_cusp > s);
+    assert!(d_ao > 0.5 * p.atrium.aorta_clearance);
+    assert!(d_lv > 0.5 * s, "atrium to ventricle {d_lv}");
+}
+
+#[test]
+fn point_counts_at_the_default_spacing() {
+    let h = heart();
+    let counts: Vec<String> = h
+        .parts()
+        .iter()
+        .map(|p| format!("{} {}", p.id.name(), p.structure.len()))
+        .collect();
+    eprintln!("points: {}; total {}", counts.join(", "), h.point_count());
+    assert!(h.point_count() < 60_000);
+    assert!(h.parts().iter().all(|p| p.structure.len() > 100));
+}
