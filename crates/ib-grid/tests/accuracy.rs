@@ -2,7 +2,9 @@
 //!
 //! Errors are max norms against the exact derivatives of `common::Trig`, on `[0, 2 pi]^D`
 //! with 3 grids refined by 2, fine enough for the field (|k| h <= 0.6) to be in the asymptotic
-//! range; every observed order must be at least 1.9.
+//! range; every observed order must be at least 1.9. The limited upwind form is the exception
+//! (first order where its limiter clips smooth extrema), and the leading error of `Upwind3` is
+//! checked term by term on a field where it is known in closed form.
 
 mod common;
 
@@ -89,7 +91,7 @@ macro_rules! accuracy_tests {
             #[test]
             fn every_advection_form_is_second_order_for_its_target() {
                 type Target = fn(&Trig<D>, usize, [f64; D]) -> f64;
-                let cases: [(AdvectionForm, Target); 3] = [
+                let cases: [(AdvectionForm, Target); 4] = [
                     (AdvectionForm::Advective, |t, d, x| t.advective_d(d, x)),
                     (AdvectionForm::Conservative, |t, d, x| {
                         t.conservative_d(d, x)
@@ -97,6 +99,7 @@ macro_rules! accuracy_tests {
                     (AdvectionForm::SkewSymmetric, |t, d, x| {
                         t.advective_d(d, x) + 0.5 * t.value_d(d, x) * t.divergence(x)
                     }),
+                    (AdvectionForm::Upwind3, |t, d, x| t.conservative_d(d, x)),
                 ];
                 for (form, target) in cases {
                     let e = study::<D>(&$ns, |g, t| {
@@ -108,6 +111,68 @@ macro_rules! accuracy_tests {
                             .fold(0.0, f64::max)
                     });
                     assert_second_order(&format!("{form:?}"), &e);
+                }
+            }
+
+            #[test]
+            fn the_limited_upwind_form_is_first_order_at_clipped_extrema() {
+                let (mut linf, mut l2) = (Vec::new(), Vec::new());
+                for n in $ns {
+                    let (g, t) = (box_grid([n; D]), Trig::<D>::new());
+                    let u = face_vector(&g, &t);
+                    let mut nu = FaceVector::zeros(&g);
+                    advection(&g, &u, AdvectionForm::Upwind3Limited, &mut nu);
+                    let e =
+                        vector_error(&g, &nu, |x| std::array::from_fn(|d| t.conservative_d(d, x)));
+                    linf.push(e.linf);
+                    l2.push(e.l2);
+                }
+                let (oi, o2) = (orders(&linf), orders(&l2));
+                println!("Upwind3Limited: max {linf:?} orders {oi:?}; L2 {l2:?} orders {o2:?}");
+                // first order in max norm (the clipped faces), better in L2 (they are few)
+                assert!(
+                    oi.iter().all(|&o| o > 0.8) && o2.iter().all(|&o| o > 1.3),
+                    "{oi:?} {o2:?}"
+                );
+            }
+
+            #[test]
+            fn the_leading_error_of_upwind3_is_the_centred_one_plus_the_upwind_hyperviscosity() {
+                // u = (U, v(x_0), 0): N_1 = U v' exactly, and the scheme gives
+                // U (v' + h^2 v''' / 24) + |U| h^3 v'''' / 16 + O(h^4): the midpoint difference of
+                // the centred cubic and the upwind term. N_0 (and N_2) vanish.
+                let v = |x: f64, k: usize| {
+                    let s = x + 0.3;
+                    [s.sin(), s.cos(), -s.sin(), -s.cos()][k % 4]
+                };
+                for big_u in [1.7, -0.6] {
+                    let mut rel = Vec::new();
+                    for n in [16, 32, 64] {
+                        let g = box_grid([n; D]);
+                        let h = g.h();
+                        let u = FaceVector::from_fn(&g, |x| {
+                            std::array::from_fn(|d| match d {
+                                0 => big_u,
+                                1 => v(x[0], 0),
+                                _ => 0.0,
+                            })
+                        });
+                        let mut nu = FaceVector::zeros(&g);
+                        advection(&g, &u, AdvectionForm::Upwind3, &mut nu);
+                        let model = |x: [f64; D]| {
+                            big_u * (v(x[0], 1) + h * h * v(x[0], 3) / 24.0)
+                                + big_u.abs() * h.powi(3) * v(x[0], 4) / 16.0
+                        };
+                        let e = face_error(&g, nu.component(1), model).linf;
+                        rel.push(e / (big_u.abs() * h.powi(3) / 16.0));
+                        assert!(nu.component(0).max_abs() == 0.0);
+                    }
+                    println!("U = {big_u}: |N_1 - model| / (|U| h^3 / 16) = {rel:?}");
+                    // the remainder is O(h^4): relative to the h^3 term it halves per refinement
+                    assert!(
+                        rel[0] < 0.2 && rel.windows(2).all(|w| w[1] < 0.55 * w[0]),
+                        "{rel:?}"
+                    );
                 }
             }
 

@@ -23,6 +23,18 @@ fn errors<const D: usize>(
     values: &[f64],
     exact: impl Fn([f64; D]) -> f64,
 ) -> [f64; 3] {
+    errors_off::<D>(g, loc, values, exact, 1)
+}
+
+/// [`errors`] with the middle entry over the points `rows` or more indices away from each end
+/// of a bounded axis.
+fn errors_off<const D: usize>(
+    g: &Grid<D>,
+    loc: Location,
+    values: &[f64],
+    exact: impl Fn([f64; D]) -> f64,
+    rows: usize,
+) -> [f64; 3] {
     let shape = g.shape(loc);
     let (mut all, mut inner, mut l2) = (0.0f64, 0.0f64, 0.0);
     for (k, v) in values.iter().enumerate() {
@@ -35,8 +47,8 @@ fn errors<const D: usize>(
         let e = (v - exact(g.position(loc, i))).abs();
         all = all.max(e);
         l2 += e * e * g.cell_volume();
-        let boundary_row =
-            (0..D).any(|d| !g.boundary(d).is_periodic() && (i[d] == 0 || i[d] + 1 >= shape[d]));
+        let boundary_row = (0..D)
+            .any(|d| !g.boundary(d).is_periodic() && (i[d] < rows || i[d] + rows >= shape[d]));
         if !boundary_row {
             inner = inner.max(e);
         }
@@ -111,6 +123,35 @@ fn channel_field(a: usize, x: &[f64]) -> [f64; 4] {
 
 fn sample_channel<const D: usize>(g: &Grid<D>) -> FaceVector<D> {
     FaceVector::from_fn(g, |x| std::array::from_fn(|a| channel_field(a, &x)[0]))
+}
+
+/// Inflow at `x = 0`, outflow at `x = 1`, periodic elsewhere.
+fn inflow_outflow<const D: usize>(n: usize) -> Grid<D> {
+    let io = Boundary::Bounded {
+        lower: Side::Inflow,
+        upper: Side::Outflow,
+    };
+    unit_grid(
+        n,
+        std::array::from_fn(|d| if d == 0 { io } else { Boundary::Periodic }),
+    )
+}
+
+/// A divergence-free field for [`inflow_outflow`] that obeys its ghost rules: `psi = F(x) G(y)`,
+/// `u_0 = F G'`, `u_1 = -F' G`, with `F = 1 + 4 (x^2/2 - 2 x^3/3 + x^4/4)` (`F' = 4 x (1 - x)^2`:
+/// no tangential velocity at the inflow, zero normal derivatives at the outflow) and
+/// `G = sin(k y) / k`, `k = 2 pi`; `u_2 = 0` in 3D. Returns `[u_a, d_x u_a, d_y u_a]`.
+fn io_field(a: usize, x: &[f64]) -> [f64; 3] {
+    let (k, t) = (2.0 * PI, x[0]);
+    let (s, c) = ((k * x[1]).sin(), (k * x[1]).cos());
+    let f = 1.0 + 4.0 * (t * t / 2.0 - 2.0 * t.powi(3) / 3.0 + t.powi(4) / 4.0);
+    let f1 = 4.0 * t * (1.0 - t) * (1.0 - t);
+    let f2 = 4.0 * (1.0 - t) * (1.0 - 3.0 * t);
+    match a {
+        0 => [f * c, f1 * c, -f * k * s],
+        1 => [-f1 * s / k, -f2 * s / k, -f1 * c],
+        _ => [0.0; 3],
+    }
 }
 
 macro_rules! bounded_accuracy_tests {
@@ -236,6 +277,64 @@ macro_rules! bounded_accuracy_tests {
                         })
                     });
                     assert!(o.iter().all(|o| o[0] >= 1.9), "{o:?}");
+                }
+            }
+
+            #[test]
+            fn upwind_advection_next_to_no_slip_walls_and_through_inflow_and_outflow() {
+                let conservative = AdvectionForm::Conservative;
+                let forms = [conservative, AdvectionForm::Upwind3, AdvectionForm::Upwind3Limited];
+                let mut channel_orders = Vec::new();
+                for form in forms {
+                    let o = study::<D>(&format!("advection {form:?}, no-slip channel"), &$ns, |n| {
+                        let g = channel::<D>(n);
+                        let u = sample_channel(&g);
+                        let mut nu = FaceVector::zeros(&g);
+                        advection(&g, &u, form, &mut nu);
+                        (0..D).fold([0.0; 3], |m, a| {
+                            let e = errors(&g, Location::Face(a), nu.component(a).as_slice(), |x| {
+                                let (v0, v1) = (channel_field(0, &x)[0], channel_field(1, &x)[0]);
+                                let d = channel_field(a, &x);
+                                v0 * d[1] + v1 * d[2]
+                            });
+                            max3(m, e)
+                        })
+                    });
+                    channel_orders.push(o);
+                }
+                // The normal velocity vanishes quadratically at a no-slip wall: the centred
+                // fallback there costs nothing, Upwind3 is second order up to the wall.
+                assert!(channel_orders[1].iter().all(|o| o.iter().all(|&p| p >= 1.9)), "{channel_orders:?}");
+                // The limiter clips the extrema: first order in max norm, 3/2 in L2.
+                assert!(channel_orders[2].iter().all(|o| o[0] >= 0.9 && o[2] >= 1.4), "{channel_orders:?}");
+
+                let mut io_orders = Vec::new();
+                for form in forms {
+                    let o = study::<D>(&format!("advection {form:?}, inflow/outflow"), &$ns, |n| {
+                        let g = inflow_outflow::<D>(n);
+                        let u = FaceVector::from_fn(&g, |x| std::array::from_fn(|a| io_field(a, &x)[0]));
+                        let mut nu = FaceVector::zeros(&g);
+                        advection(&g, &u, form, &mut nu);
+                        (0..D).fold([0.0; 3], |m, a| {
+                            let values = nu.component(a).as_slice();
+                            let e = errors_off(&g, Location::Face(a), values, |x| {
+                                let (v0, v1) = (io_field(0, &x)[0], io_field(1, &x)[0]);
+                                let d = io_field(a, &x);
+                                v0 * d[1] + v1 * d[2]
+                            }, 2);
+                            max3(m, e)
+                        })
+                    });
+                    io_orders.push(o);
+                }
+                // Two rows away from the inflow and outflow sides (the middle entry here) Upwind3
+                // is second order. Next to them, where a centred fallback face (error h^2 u''/8)
+                // meets QUICK faces (error h^3), it is first order: at the first interior face
+                // of u_0 by the inflow, at the tangential faces by the outflow. The centred form
+                // has no such jump of its interpolation error (it is first order at the inflow
+                // row of u_1 instead, through the ghost closure).
+                for o in &io_orders[1] {
+                    assert!(o[1] >= 1.9 && o[0] >= 0.8 && o[2] >= 1.4, "{io_orders:?}");
                 }
             }
         }

@@ -22,8 +22,10 @@
 //!   `N(u^{n-1})` for Adams–Bashforth 2 and `dt_prev` the previous step length (`None` before the
 //!   first advective step, which then uses a midpoint predictor). Saving `FluidState` is a full
 //!   checkpoint.
-//! - **Advection** ([`Advection`]): explicit, second order in time, with the centred MAC forms of
-//!   [`ib_grid::ops::advection()`]; `Advection::None` is Stokes flow and skips the term entirely.
+//! - **Advection** ([`Advection`]): explicit, second order in time, with the MAC forms of
+//!   [`ib_grid::ops::advection()`]: the centred ones (`SkewSymmetric`, the default, for resolved
+//!   flows) or the upwind-biased `Upwind3` (QUICK) for under-resolved high-Reynolds flows;
+//!   `Advection::None` is Stokes flow and skips the term entirely.
 //! - **FFT normalization**: forward and inverse transforms are both unnormalized; the
 //!   `1 / (n_0 ... n_{D-1})` factor is folded into the Fourier-space solve.
 //! - **Mean flow**: the `k = 0` Fourier mode is not projected, so the mean velocity obeys

@@ -7,6 +7,14 @@ use ib_grid::AdvectionForm;
 ///
 /// The spatial forms are those of [`ib_grid::ops::advection()`]; in time the term is explicit and
 /// second order (see [`crate::PeriodicFftSolver`]).
+///
+/// Which to use (details in [`ib_grid::ops::advection`](mod@ib_grid::ops::advection)):
+/// `SkewSymmetric` for resolved flows (cell Reynolds number `|u| h / nu` up to about 10), where
+/// it conserves energy and adds no numerical dissipation; `Upwind3` for under-resolved flows at
+/// high Reynolds number (a heart at Re ~ 1000 on a 64^3 grid, cell Reynolds numbers in the
+/// hundreds), where the centred forms grow grid-scale wiggles and the upwind bias damps them;
+/// `Upwind3Limited` where sharp fronts must not overshoot. In case files the names are the
+/// variant names (`Upwind3`, ...).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Advection {
@@ -19,6 +27,12 @@ pub enum Advection {
     /// The mean of the two; conserves the discrete kinetic energy exactly.
     #[default]
     SkewSymmetric,
+    /// `div(u u)` with QUICK (third-order upwind-biased) reconstruction of the advected
+    /// velocity at the control-volume faces: momentum conserving, dissipates grid-scale energy.
+    /// For under-resolved flows at high Reynolds number.
+    Upwind3,
+    /// `Upwind3` with a TVD limiter on the reconstruction: no overshoots, more dissipation.
+    Upwind3Limited,
 }
 
 impl Advection {
@@ -29,6 +43,8 @@ impl Advection {
             Advection::Advective => Some(AdvectionForm::Advective),
             Advection::Conservative => Some(AdvectionForm::Conservative),
             Advection::SkewSymmetric => Some(AdvectionForm::SkewSymmetric),
+            Advection::Upwind3 => Some(AdvectionForm::Upwind3),
+            Advection::Upwind3Limited => Some(AdvectionForm::Upwind3Limited),
         }
     }
 }

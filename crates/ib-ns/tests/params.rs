@@ -15,6 +15,11 @@ fn advection_schemes_map_to_grid_forms() {
         Advection::SkewSymmetric.form(),
         Some(AdvectionForm::SkewSymmetric)
     );
+    assert_eq!(Advection::Upwind3.form(), Some(AdvectionForm::Upwind3));
+    assert_eq!(
+        Advection::Upwind3Limited.form(),
+        Some(AdvectionForm::Upwind3Limited)
+    );
     assert_eq!(Advection::default(), Advection::SkewSymmetric);
     let p = FluidParams {
         rho: 2.0,
@@ -49,7 +54,15 @@ fn fluid_params_round_trip_and_reject_unknown_fields() {
     let no_drag = r#"{"rho":1.5,"mu":0.01,"advection":"Conservative"}"#;
     let q = serde_json::from_str::<FluidParams>(no_drag).unwrap();
     assert_eq!(q.drag, 0.0);
-    for name in ["None", "Advective", "Conservative", "SkewSymmetric"] {
+    let names = [
+        "None",
+        "Advective",
+        "Conservative",
+        "SkewSymmetric",
+        "Upwind3",
+        "Upwind3Limited",
+    ];
+    for name in names {
         let a: Advection = serde_json::from_str(&format!("\"{name}\"")).unwrap();
         assert_eq!(format!("{a:?}"), name);
     }

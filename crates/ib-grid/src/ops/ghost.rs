@@ -33,7 +33,8 @@ enum Extension {
 }
 
 /// A read-only field with its ghost rules: [`Ghosted::get`] takes indices up to one beyond the
-/// stored range on every axis.
+/// stored range on every bounded axis ([`Ghosted::reach`]) and up to `n` beyond on a periodic
+/// one.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Ghosted<'a, const D: usize> {
     data: &'a [f64],
@@ -79,7 +80,22 @@ impl<'a, const D: usize> Ghosted<'a, D> {
         Self::new(x.as_slice(), x.shape(), axes)
     }
 
-    /// The value at `i`, each index in `-1..=shape` (ghost rules outside `0..shape`).
+    /// The smallest and largest index [`get`](Self::get) accepts along a bounded axis `d`:
+    /// one ghost beyond each end, except no index beyond a boundary face of the normal component
+    /// on a side with a prescribed normal velocity. `None` on a periodic axis (any shift up to
+    /// the axis length wraps).
+    #[inline]
+    pub(crate) fn reach(&self, d: usize) -> Option<[isize; 2]> {
+        let n = self.shape[d] as isize;
+        match self.axes[d] {
+            Extension::Periodic => None,
+            Extension::Mirror(_) => Some([-1, n]),
+            Extension::Normal([lower, upper]) => Some([-(lower as isize), n - 1 + upper as isize]),
+        }
+    }
+
+    /// The value at `i`: on a bounded axis each index in [`reach`](Self::reach) (ghost rules
+    /// outside `0..shape`), on a periodic axis in `-shape..2 shape`.
     #[inline]
     pub(crate) fn get(&self, i: [isize; D]) -> f64 {
         let mut k = 0;
@@ -88,21 +104,19 @@ impl<'a, const D: usize> Ghosted<'a, D> {
             let n = self.shape[d] as isize;
             let mut j = i[d];
             if j < 0 || j >= n {
-                debug_assert!(j == -1 || j == n, "ghost index {j} on an axis of {n}");
                 let upper = j >= n;
                 j = match self.axes[d] {
                     Extension::Periodic => {
-                        if upper {
-                            j - n
-                        } else {
-                            j + n
-                        }
+                        debug_assert!(j >= -n && j < 2 * n, "index {j} on a periodic axis of {n}");
+                        if upper { j - n } else { j + n }
                     }
                     Extension::Mirror(s) => {
+                        debug_assert!(j == -1 || j == n, "ghost index {j} on an axis of {n}");
                         sign *= s[upper as usize];
                         if upper { n - 1 } else { 0 }
                     }
                     Extension::Normal(outflow) => {
+                        debug_assert!(j == -1 || j == n, "ghost index {j} on an axis of {n}");
                         assert!(
                             outflow[upper as usize],
                             "internal: the normal velocity was read beyond a prescribed side"
@@ -161,6 +175,11 @@ mod tests {
         assert_eq!(gu.get([4, 2]), u.get([2, 2]));
         assert_eq!(gv.get([-1, 2]), -v.get([0, 2]));
         assert_eq!(gv.get([3, 2]), v.get([2, 2]));
+        // Two beyond a periodic end wraps; the reach of each bounded axis.
+        assert_eq!(gp.get([1, -2]), p.get([1, 2]));
+        assert_eq!(gp.get([1, 5]), p.get([1, 1]));
+        assert_eq!((gp.reach(0), gp.reach(1)), (Some([-1, 3]), None));
+        assert_eq!((gu.reach(0), gv.reach(0)), (Some([0, 4]), Some([-1, 3])));
     }
 
     #[test]

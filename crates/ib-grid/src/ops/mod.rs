@@ -61,6 +61,7 @@ pub mod general;
 mod ghost;
 mod laplacian;
 mod rows;
+mod upwind;
 pub mod vorticity;
 
 pub use advection::{AdvectionForm, advection};

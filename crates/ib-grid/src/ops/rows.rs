@@ -1,18 +1,19 @@
 //! Row-wise traversal of field arrays for stencil loops.
 //!
 //! Every operator in [`crate::ops`] walks its output array one *row* at a time, a row being a
-//! run of the last (contiguous) axis. A stencil point `i + s` (with `s` in `{-1, 0, 1}^D`) is
-//! reached in two parts: the shift along the outer axes picks a neighbouring row (computed once
-//! per row by [`Rows::start`]), and the shift along the last axis is an offset inside that row.
-//! [`row_apply`] runs the interior of a row on plain sub-slices, so the inner loop has no index
-//! arithmetic and no wrap-around test, and handles the two end points separately.
+//! run of the last (contiguous) axis. A stencil point `i + s` (with `s` in `{-2, ..., 2}^D`;
+//! only the upwind advection forms reach 2) is reached in two parts: the shift along the outer
+//! axes picks a neighbouring row (computed once per row by [`Rows::start`]), and the shift along
+//! the last axis is an offset inside that row. [`row_apply`] runs the interior of a row on plain
+//! sub-slices, so the inner loop has no index arithmetic and no wrap-around test, and handles
+//! the end points (as many at each end as the widest shift) separately.
 //!
 //! Index wrapping asks the [`Boundary`] of the axis ([`wrap`]). This is the fast path of fully
 //! periodic grids only; grids with a bounded axis go through [`super::general`].
 
 use crate::grid::{Boundary, Grid, strides};
 
-/// Wraps index `i + s` on an axis of `n` points with boundary `b`.
+/// Wraps index `i + s` on an axis of `n` points with boundary `b` (`|s| <= n`).
 #[inline]
 pub(crate) fn wrap(b: Boundary, i: usize, s: isize, n: usize) -> usize {
     match b {
@@ -119,9 +120,10 @@ pub(crate) fn add<const D: usize>(a: [isize; D], b: [isize; D]) -> [isize; D] {
 
 /// Applies a point kernel along one output row.
 ///
-/// `inputs[q] = (row, s)` names a whole input row and a shift `s` in `{-1, 0, 1}` along the last
-/// axis; for each `j`, `f(&mut out[j], v)` is called with `v[q] = row[j + s]` (index wrapped
-/// through `b`, the boundary of the last axis). All rows have the length of `out`.
+/// `inputs[q] = (row, s)` names a whole input row and a shift `s` in `{-2, ..., 2}` along the
+/// last axis; for each `j`, `f(&mut out[j], v)` is called with `v[q] = row[j + s]` (index
+/// wrapped through `b`, the boundary of the last axis). All rows have the length of `out`.
+/// The `r = max |s|` (at least 1) points at each end are the wrapped ones.
 #[inline(always)]
 pub(crate) fn row_apply<const K: usize>(
     b: Boundary,
@@ -130,24 +132,27 @@ pub(crate) fn row_apply<const K: usize>(
     mut f: impl FnMut(&mut f64, [f64; K]),
 ) {
     let n = out.len();
+    let r = inputs.iter().fold(1, |r, q| r.max(q.1.unsigned_abs()));
     let mut end = |j: usize, out: &mut [f64]| {
         let v = std::array::from_fn(|q| inputs[q].0[wrap(b, j, inputs[q].1, n)]);
         f(&mut out[j], v);
     };
-    if n <= 2 {
+    if n <= 2 * r {
         for j in 0..n {
             end(j, out);
         }
         return;
     }
-    end(0, out);
-    end(n - 1, out);
-    let m = n - 2;
+    for j in 0..r {
+        end(j, out);
+        end(n - 1 - j, out);
+    }
+    let m = n - 2 * r;
     let win: [&[f64]; K] = std::array::from_fn(|q| {
-        let lo = (1 + inputs[q].1) as usize;
+        let lo = (r as isize + inputs[q].1) as usize;
         &inputs[q].0[lo..lo + m]
     });
-    let inner = &mut out[1..n - 1];
+    let inner = &mut out[r..n - r];
     for w in &win {
         assert_eq!(w.len(), inner.len());
     }
@@ -197,5 +202,23 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn row_apply_wraps_shifts_of_two() {
+        for n in 2..9 {
+            let x: Vec<f64> = (0..n).map(|j| j as f64).collect();
+            let mut out = vec![0.0; n];
+            let ins = [(&x[..], -2), (&x[..], 2), (&x[..], 0)];
+            row_apply(Boundary::Periodic, &mut out, ins, |o, v| {
+                *o = v[0] * 100.0 + v[1] * 10.0 + v[2]
+            });
+            for j in 0..n {
+                let (m, p) = ((j + 2 * n - 2) % n, (j + 2) % n);
+                assert_eq!(out[j], (m * 100 + p * 10 + j) as f64, "n {n} j {j}");
+            }
+        }
+        assert_eq!(wrap(Boundary::Periodic, 0, -2, 2), 0);
+        assert_eq!(wrap(Boundary::Periodic, 1, 2, 2), 1);
     }
 }

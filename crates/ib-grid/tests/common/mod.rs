@@ -57,6 +57,27 @@ pub fn box_grid<const D: usize>(n: [usize; D]) -> Grid<D> {
 /// bounded axis the edges on the two boundaries get `A = 0`, so the normal velocity vanishes on
 /// every bounded side.
 pub fn discrete_curl_field<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVector<D> {
+    curl_of_edges(g, |_, _| rng.random_range(-1.0..1.0))
+}
+
+/// `u = curl A` as [`discrete_curl_field`], with `A_c = potential(c, x)` sampled at the edge
+/// positions `x` (in 2D only `c = 2` is asked for).
+pub fn smooth_curl_field<const D: usize>(
+    g: &Grid<D>,
+    potential: impl Fn(usize, [f64; D]) -> f64,
+) -> FaceVector<D> {
+    let (h, o) = (g.h(), g.origin());
+    curl_of_edges(g, |c, i| {
+        let x = std::array::from_fn(|d| o[d] + (i[d] as f64 + if d == c { 0.5 } else { 0.0 }) * h);
+        potential(c, x)
+    })
+}
+
+/// `u = curl A` with `A_c[i] = edge(c, i)` (set to 0 on the edges of bounded sides).
+fn curl_of_edges<const D: usize>(
+    g: &Grid<D>,
+    mut edge: impl FnMut(usize, [usize; D]) -> f64,
+) -> FaceVector<D> {
     let n = g.n();
     let h = g.h();
     let comps = if D == 2 { vec![2] } else { vec![0, 1, 2] };
@@ -68,8 +89,9 @@ pub fn discrete_curl_field<const D: usize>(g: &Grid<D>, rng: &mut Rng) -> FaceVe
     let mut a: Vec<Vec<f64>> = vec![Vec::new(); 3];
     for &c in &comps {
         let s = shape(c);
-        a[c] = vec![0.0; s.iter().product()];
-        fill(rng, &mut a[c]);
+        a[c] = (0..s.iter().product())
+            .map(|k| edge(c, multi_index(s, k)))
+            .collect();
         for (k, v) in a[c].iter_mut().enumerate() {
             let i = multi_index(s, k);
             if (0..D).any(|d| d != c && bounded(d) && (i[d] == 0 || i[d] == n[d])) {
