@@ -61,12 +61,20 @@
 //! term as a whole is second-order accurate for `div(u u_a)`, like the centred forms, while the
 //! upwind part adds the hyperviscosity `-(h^3 / 16) d_b(|V| d_b^3 u_a)` to `du/dt`, the only
 //! dissipation of the form. Being a flux difference, the form conserves momentum exactly:
-//! `sum N_a h^D = 0` on a periodic grid for any field. It is *not* energy conserving: the
-//! upwind part removes energy from the grid scales (for a constant `V`, `<u, N(u)>` gains
-//! exactly `|V| / 16 sum (d^2 u)^2 h^(D-1)` from it), and the centred cubic, paired with the
-//! two-point average `V`, leaves an `O(h^2)` exchange of either sign
-//! (`-(h^2/16) sum_(a,b) int d_b u_b (d_b u_a)^2` in the continuum limit) that can exceed the
-//! `O(h^3)` upwind dissipation on well-resolved fields, never on grid-scale ones.
+//! `sum N_a h^D = 0` on a periodic grid for any field.
+//!
+//! It is *not* energy conserving, and not strictly dissipative either. The upwind part
+//! removes energy, most from the grid scales: for a constant `V` it adds exactly
+//! `|V| / 16 sum (d^2 u)^2 h^(D-1)` to `<u, N(u)>` (`d^2` the undivided second difference
+//! along `b`), `O(h^3)` on a smooth field. The centred cubic paired with the two-point average
+//! `V` (no longer Morinishi's energy-conserving pair) leaves an exchange of either sign that is
+//! odd in `u` and `O(h^2)`: `-(h^2/16) sum_(a,b) int d_b u_b (d_b u_a)^2` in the continuum
+//! limit. So grid-scale and under-resolved fields always lose energy (in the tests, every
+//! random divergence-free field and every smooth one on coarse grids: relative rates
+//! `-<u, N> / (|u|^2 max |u|)` from `-1e-4` to `-2`), while a well-resolved field can gain a
+//! little (`+1e-4` for a field built on a wavevector triad at `256^2`, `+4e-6` for one of six
+//! random smooth fields at `128^2`). In an under-resolved run, the case this form is for, the
+//! dissipation dominates: the energy of the tests' double shear layer decreases in every step.
 //!
 //! [`Upwind3Limited`](AdvectionForm::Upwind3Limited) bounds QUICK to Sweby's TVD region: with
 //! the upstream sample `uc`, the next one upstream `uu`, the downstream one `ud` and
@@ -91,14 +99,18 @@
 //!   boundary face and the first interior face), and on an outflow side the ghost cell beyond
 //!   it, where the other forms also use the mirror `u[-1] = u[1]`.
 //!
-//! Why centred and not first-order upwind: the fallback keeps the second order of the linear
-//! ghost closures (a higher-order stencil through a ghost gains little, the ghost being itself
-//! a second-order closure), it adds no `O(h)` numerical viscosity in the boundary rows where an
-//! inflow profile or the wall shear is to be kept, and the rows are one cell thick, so the
-//! upwinding of the interior still controls the grid-scale modes. At a no-slip wall the
-//! normal velocity vanishes quadratically, so the flux through these faces, and the difference
-//! the fallback makes, is small; at an inflow or outflow side the switch of stencil leaves an
-//! `O(h)` local truncation error in the first rows (measured in the tests).
+//! Why centred and not first-order upwind: the centred flux is second order, consistent with
+//! the linear (second-order) ghost closures the face values come from; first-order upwind would
+//! add an `O(h)` numerical viscosity `|V| h / 2` in the boundary rows, where an inflow profile
+//! or the wall shear is to be kept; and the rows are one cell thick, so the upwinding of the
+//! interior still controls the grid-scale modes. The price is a jump of the interpolation error
+//! from `h^3` (QUICK faces) to `h^2 u''/8` (the fallback face), which the flux difference turns
+//! into an `O(h)` local truncation error in the adjacent rows. At a no-slip wall the normal
+//! velocity vanishes quadratically, so the flux through these faces is `O(h^2)` small and the
+//! term stays second order up to the wall (measured); next to an inflow side (the first
+//! interior face of the normal component) and an outflow side (the tangential components) it
+//! is first order in max norm there, second order two rows away and `~1.8` in L2 (measured,
+//! `tests/bounded_accuracy.rs`).
 //!
 //! ## Which form to use
 //!
@@ -106,9 +118,14 @@
 //!   order 10): energy conserving for any field, no numerical dissipation, cheapest.
 //! - `Upwind3`: under-resolved flows at high Reynolds number (cell Reynolds number in the
 //!   hundreds, a heart at human Reynolds number on a coarse grid), where the centred forms grow
-//!   grid-scale wiggles; it damps them with a third-order (`h^3`) dissipation.
+//!   grid-scale wiggles; it damps them with a third-order (`h^3 |V|`) hyperviscosity. About
+//!   twice the cost of `SkewSymmetric` (the `grid_ops` bench). It does not lift the explicit
+//!   time-step limit: the advective Courant number must stay small (0.2 for the initial
+//!   speed is safe with Adams–Bashforth 2 in the tests' shear layer; at 0.3 the centred run
+//!   blows up and `Upwind3` does not, at 0.4 both do on the thin layer at `64^2`).
 //! - `Upwind3Limited`: sharp fronts where overshoots must not appear; it clips smooth extrema
-//!   to first order, so it is more dissipative than `Upwind3` on smooth flow.
+//!   to first order (first order in max norm, `3/2` in L2 on smooth fields), so it is more
+//!   dissipative than `Upwind3`, and about four times the cost of `SkewSymmetric`.
 //! - `Advective` and `Conservative`: for comparisons; on a discretely divergence-free field the
 //!   three centred forms coincide.
 

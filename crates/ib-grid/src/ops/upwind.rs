@@ -37,7 +37,10 @@ pub(crate) fn quick_flux(v: f64, [a, b, c, d]: [f64; 4]) -> f64 {
 /// differences, 0 when `uc = uu`.
 #[inline(always)]
 pub(crate) fn limited_quick_flux(v: f64, [a, b, c, d]: [f64; 4]) -> f64 {
-    let (uu, uc, ud) = if v >= 0.0 { (a, b, c) } else { (d, c, b) };
+    // Selects rather than a branch on a tuple, so that the row loop vectorizes.
+    let pos = v >= 0.0;
+    let uu = if pos { a } else { d };
+    let (uc, ud) = if pos { (b, c) } else { (c, b) };
     v * (uc + 0.5 * limited_slope(uc - uu, ud - uc))
 }
 
@@ -45,7 +48,7 @@ pub(crate) fn limited_quick_flux(v: f64, [a, b, c, d]: [f64; 4]) -> f64 {
 /// `q = s dd`, it is `s max(0, min(2 q, (p + 3 q) / 4, 2 p))`.
 #[inline(always)]
 fn limited_slope(du: f64, dd: f64) -> f64 {
-    let s = if du >= 0.0 { 1.0 } else { -1.0 };
+    let s = 1.0f64.copysign(du);
     let (p, q) = (s * du, s * dd);
     let quick = 0.25 * (p + 3.0 * q);
     s * (2.0 * q).min(quick).min(2.0 * p).max(0.0)
