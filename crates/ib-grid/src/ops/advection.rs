@@ -68,9 +68,10 @@
 //! `|V| / 16 sum (d^2 u)^2 h^(D-1)` to `<u, N(u)>` (`d^2` the undivided second difference
 //! along `b`), `O(h^3)` on a smooth field. The centred cubic paired with the two-point average
 //! `V` (no longer Morinishi's energy-conserving pair) leaves an exchange of either sign that is
-//! odd in `u` and `O(h^2)`: `-(h^2/16) sum_(a,b) int d_b u_b (d_b u_a)^2` in the continuum
-//! limit. So grid-scale and under-resolved fields always lose energy (in the tests, every
-//! random divergence-free field and every smooth one on coarse grids: relative rates
+//! odd in `u` and `O(h^2)`: it adds `-(h^2/16) sum_(a,b) int d_b u_b (d_b u_a)^2` to
+//! `<u, N(u)>` in the continuum limit (checked to 0.4% at `256^2`). So grid-scale and
+//! under-resolved fields lose energy (in the tests, every random divergence-free field and
+//! every smooth one on coarse grids: relative rates
 //! `-<u, N> / (|u|^2 max |u|)` from `-1e-4` to `-2`), while a well-resolved field can gain a
 //! little (`+1e-4` for a field built on a wavevector triad at `256^2`, `+4e-6` for one of six
 //! random smooth fields at `128^2`). In an under-resolved run, the case this form is for, the

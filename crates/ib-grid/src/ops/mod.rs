@@ -16,7 +16,7 @@
 //! | [`divergence`] | faces | cells | `sum_d (u_d[i+e_d] - u_d[i]) / h` |
 //! | [`gradient`] | cells | faces | `(p[i] - p[i-e_d]) / h` |
 //! | [`laplacian_cell`], [`laplacian_face`], [`laplacian_vector`] | any | same | `sum_d (x[i+e_d] - 2x[i] + x[i-e_d]) / h^2` |
-//! | [`advection()`] | faces | faces | see [`advection`](mod@advection) |
+//! | [`advection()`] | faces | faces | centred (Morinishi) or upwind-biased (QUICK), see [`advection`](mod@advection) |
 //! | [`vorticity()`] | faces | cells | edge curl averaged to cells, see [`vorticity`](mod@vorticity) |
 //! | [`face_to_cell`] | faces | cells | `(f[i] + f[i+e_d]) / 2` |
 //! | [`kinetic_energy`], [`inner_product`] | faces | number | `sum_faces w u . v h^D` |
@@ -45,13 +45,13 @@
 //! ## Identities
 //!
 //! Exact (to round-off) on periodic grids: `D G = L` on cells, `<G p, u> = -<p, D u>`,
-//! `curl G = 0`, `D curl = 0`, and `sum u . N(u) h^D = 0` for the skew-symmetric advection
-//! term. On grids with bounded axes: `D G = L` on cells for every kind of side;
-//! `<G p, u> = -<p, D u>` with the weights of [`inner_product`] for every `u` whose boundary
-//! faces of prescribed sides are zero (outflow faces may hold anything); `sum w u . N(u) h^D = 0`
-//! for the skew-symmetric term when the normal velocity vanishes on every bounded side
-//! (no-slip and free-slip walls, any tangential ghost); `curl G = 0` on the edges not lying on
-//! a no-slip, inflow or outflow side.
+//! `curl G = 0`, `D curl = 0`, `sum u . N(u) h^D = 0` for the skew-symmetric advection
+//! term, and `sum N_a(u) = 0` (momentum) for the conservative and upwind forms. On grids with
+//! bounded axes: `D G = L` on cells for every kind of side; `<G p, u> = -<p, D u>` with the
+//! weights of [`inner_product`] for every `u` whose boundary faces of prescribed sides are zero
+//! (outflow faces may hold anything); `sum w u . N(u) h^D = 0` for the skew-symmetric term
+//! when the normal velocity vanishes on every bounded side (no-slip and free-slip walls, any
+//! tangential ghost); `curl G = 0` on the edges not lying on a no-slip, inflow or outflow side.
 
 pub mod advection;
 mod average;

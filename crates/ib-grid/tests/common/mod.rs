@@ -234,3 +234,15 @@ impl<const D: usize> Trig<D> {
 pub fn orders(errors: &[f64]) -> Vec<f64> {
     errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
 }
+
+/// `-<u, N(u)> / (|u|^2 max|u|)`: the energy change rate of advection, scaled.
+pub fn energy_rate<const D: usize>(
+    g: &Grid<D>,
+    u: &FaceVector<D>,
+    form: ib_grid::ops::AdvectionForm,
+) -> f64 {
+    use ib_grid::ops::{advection, inner_product};
+    let mut nu = FaceVector::zeros(g);
+    advection(g, u, form, &mut nu);
+    -inner_product(g, u, &nu) / (inner_product(g, u, u) * u.max_abs())
+}
