@@ -5,9 +5,10 @@ use crate::case::{
     SideSpec, TracerSpec, sides,
 };
 use crate::initial::exact_velocity;
+use crate::loads::Coupling;
 use crate::mass::Mass;
 use crate::plan::{FluidSolverKind, Plan};
-use crate::simulation::{Body, Inflow, PointSource, Setup, Simulation};
+use crate::simulation::{Body, Inflow, Setup, Simulation};
 use crate::tracers::{Release, Tracers};
 use ib_grid::{Boundary, FaceVector, Grid, Side};
 use ib_ns::{FluidParams, FluidSolver, FluidState, MultigridSolver, PeriodicFftSolver};
@@ -36,9 +37,37 @@ pub enum BuildError {
     /// The kernel does not fit on the grid.
     #[error("kernel: {0}")]
     Kernel(#[from] ib_delta::DeltaError),
+    /// A pressure-law source would be unstable with its coupling (see `crate::loads`).
+    #[error(
+        "source `{name}`: the {coupling:?} coupling is unstable (amplification {amplification:.3} >= 1): resistance {resistance} against the measured self-response dp/dQ = {now:.4e} (now), {previous:.4e} (previous step); {advice}"
+    )]
+    UnstableSource {
+        /// Source name.
+        name: String,
+        /// The coupling asked for.
+        coupling: Coupling,
+        /// The amplification factor of the source's own mode.
+        amplification: f64,
+        /// `R` (reservoir) or `R_p` (Windkessel).
+        resistance: f64,
+        /// Measured `dp^{n+1/2}/dQ^{n+1/2}`.
+        now: f64,
+        /// Measured `dp^{n+1/2}/dQ^{n-1/2}`.
+        previous: f64,
+        /// What to change.
+        advice: &'static str,
+    },
+    /// A meter cannot be placed.
+    #[error("meter `{name}`: {problem}")]
+    Meter {
+        /// Meter name.
+        name: String,
+        /// What is wrong.
+        problem: String,
+    },
 }
 
-fn arr<const D: usize>(v: &[f64]) -> [f64; D] {
+pub(crate) fn arr<const D: usize>(v: &[f64]) -> [f64; D] {
     std::array::from_fn(|d| v[d])
 }
 
@@ -117,15 +146,10 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         .iter()
         .map(|f| inflow_of::<D>(f, &grid))
         .collect();
-    let sources = case
-        .sources
-        .iter()
-        .map(|s| PointSource {
-            name: s.name.clone(),
-            position: arr(&s.position),
-            strength: s.strength,
-        })
-        .collect();
+    let mut solver = solver;
+    let sources = crate::build_loads::sources::<D>(case, solver.as_mut(), &grid)?;
+    let gauges = crate::build_loads::gauges::<D>(case);
+    let meters = crate::build_loads::meters::<D>(case, &bodies, &grid)?;
     let markers = case
         .tracers
         .iter()
@@ -157,6 +181,8 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         bodies,
         tracers,
         sources,
+        gauges,
+        meters,
         body_force,
         gravity,
         inflow,

@@ -6,7 +6,10 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// Column names for a simulation: `step,t,dt,kinetic_energy,elastic_energy,max_div,
 /// max_velocity,cfl`, then for each structure `NAME_area` (2D) or `NAME_volume` (3D) if it is
-/// closed, and `NAME_extent_x`, `NAME_extent_y` (and `_z`).
+/// closed, and `NAME_extent_x`, `NAME_extent_y` (and `_z`); then the loads
+/// ([`crate::loads`]): `p_NAME` per gauge (pressure relative to the reference, the last one
+/// computed: `p^{n+1/2}` after step `n`), `q_NAME` per meter (flux of `u^n`), `s_NAME` per
+/// source (the strength of the last step) and `pc_NAME` per Windkessel (`P_c`).
 pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     let mut c: Vec<String> = [
         "step",
@@ -28,6 +31,14 @@ pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
         }
         for axis in AXES.iter().take(D) {
             c.push(format!("{name}_extent_{axis}"));
+        }
+    }
+    c.extend(sim.gauges().iter().map(|g| format!("p_{}", g.name)));
+    c.extend(sim.meters().iter().map(|m| format!("q_{}", m.name)));
+    for s in sim.sources() {
+        c.push(format!("s_{}", s.name));
+        if s.windkessel_pressure().is_some() {
+            c.push(format!("pc_{}", s.name));
         }
     }
     c
@@ -53,6 +64,12 @@ pub fn row<const D: usize>(sim: &Simulation<D>) -> Vec<f64> {
             r.push(m);
         }
         r.extend(b.structure.extents(&b.x));
+    }
+    r.extend(sim.gauge_pressures());
+    r.extend((0..sim.meters().len()).map(|k| sim.meter_flux(k)));
+    for s in sim.sources() {
+        r.push(s.strength());
+        r.extend(s.windkessel_pressure());
     }
     r
 }

@@ -5,6 +5,9 @@
 //! (`ib-grid`, `ib-delta`, `ib-structure`, `ib-ns`), advances it with the formally
 //! second-order IB time step, and writes diagnostics and ParaView files through [`output`].
 //!
+//! Sources can follow the pressure (a reservoir or a Windkessel), and gauges and flow meters
+//! read pressures and fluxes for the diagnostics: see [`loads`].
+//!
 //! Only this crate (and the binaries) know about RON, files, clocks and progress reporting.
 //!
 //! ```no_run
@@ -17,10 +20,12 @@
 #![forbid(unsafe_code)]
 
 mod build;
+mod build_loads;
 pub mod case;
 pub mod diagnostics;
 mod driver;
 mod initial;
+pub mod loads;
 pub mod mass;
 pub mod output;
 pub mod plan;
@@ -32,5 +37,6 @@ pub use driver::{
     Observer, RunError, RunOptions, RunSummary, Silent, run_built, run_built_with, run_case,
 };
 pub use initial::exact_velocity;
+pub use loads::PointSource;
 pub use plan::Plan;
-pub use simulation::{Body, Inflow, PointSource, Setup, Simulation, StageCounts, StepError};
+pub use simulation::{Body, Inflow, Setup, Simulation, StageCounts, StepError};

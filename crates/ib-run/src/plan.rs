@@ -2,10 +2,13 @@
 //!
 //! Only planned stages are built and run: without structures there is no spreading or
 //! interpolation, a Stokes case computes no advection, a case without sources builds no source
-//! field, and so on. The plan is logged at the start of a run and printed by `ib run`.
+//! field, the periodic FFT solver computes the pressure only at outputs unless a source law
+//! reads it every step, and so on. The plan is logged at the start of a run and printed by
+//! `ib run`.
 
 use crate::case::{
-    Case, ForceSpec, MassMethod, SolverChoice, shape_point_count, sides, spreads_mass,
+    Case, ForceSpec, MassMethod, MeterSpec, SolverChoice, SourceLawSpec, SourceSpec,
+    shape_point_count, sides, spreads_mass,
 };
 use ib_delta::KernelKind;
 use ib_ns::Advection;
@@ -19,6 +22,16 @@ pub enum FluidSolverKind {
     /// Walls or a spread (variable) density: projection with multigrid-preconditioned
     /// Krylov solves.
     Multigrid,
+}
+
+/// When the fluid pressure is computed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PressureSchedule {
+    /// Only at output steps (diagnostics and VTK files, gauges): the velocity does not depend
+    /// on it, and the periodic FFT solver skips its inverse transform in between.
+    AtOutputs,
+    /// Every step, for the reason given.
+    EveryStep(&'static str),
 }
 
 /// One structure in the plan.
@@ -61,6 +74,14 @@ pub struct Plan {
     pub gravity: bool,
     /// Number of point sources (0: no source field is built; div u = 0).
     pub sources: usize,
+    /// Each source as `NAME: law` (see [`crate::loads`]).
+    pub source_laws: Vec<String>,
+    /// When the pressure is computed.
+    pub pressure: PressureSchedule,
+    /// Gauge names (diagnostics columns `p_NAME`).
+    pub gauges: Vec<String>,
+    /// Each meter as `NAME: surface` (diagnostics columns `q_NAME`).
+    pub meters: Vec<String>,
     /// Number of tracer markers (0: no tracer interpolation).
     pub tracers: usize,
     /// Markers released per burst, summed over the `Bursts` tracer specs (0: none).
@@ -150,6 +171,13 @@ impl Plan {
             ),
         };
         let has_mass = case.structures.iter().any(|s| s.mass.is_some());
+        let pressure = if case.sources.iter().any(|s| s.law.is_some()) {
+            PressureSchedule::EveryStep("pressure-law sources read the lagged pressure p^{n-1/2}")
+        } else if solver == FluidSolverKind::Multigrid {
+            PressureSchedule::EveryStep("the multigrid projection is incremental in the pressure")
+        } else {
+            PressureSchedule::AtOutputs
+        };
         Self {
             dimension: case.dimension(),
             cells: case.grid.cells.clone(),
@@ -163,6 +191,10 @@ impl Plan {
             structures,
             spread_mass,
             sources: case.sources.len(),
+            source_laws: case.sources.iter().map(source_law).collect(),
+            pressure,
+            gauges: case.gauges.iter().map(|g| g.name.clone()).collect(),
+            meters: case.meters.iter().map(meter).collect(),
             tracers,
             tracer_bursts,
             body_force: case.body_force.iter().any(|v| *v != 0.0),
@@ -180,6 +212,45 @@ impl Plan {
     /// True if the advection term is computed.
     pub fn advects(&self) -> bool {
         self.advection != Advection::None
+    }
+}
+
+fn source_law(s: &SourceSpec) -> String {
+    let coupling = s.coupling.unwrap_or_default();
+    let law = match &s.law {
+        None => "prescribed Q(t)".to_string(),
+        Some(SourceLawSpec::Reservoir { resistance, .. }) => {
+            format!(
+                "Reservoir (R = {}), {coupling:?} coupling",
+                resistance.get()
+            )
+        }
+        Some(SourceLawSpec::Windkessel {
+            proximal_resistance,
+            distal_resistance,
+            compliance,
+            ..
+        }) => format!(
+            "Windkessel (R_p = {}, R_d = {}, C = {}), {coupling:?} coupling",
+            proximal_resistance.get(),
+            distal_resistance.get(),
+            compliance.get()
+        ),
+    };
+    format!("{}: {law}", s.name)
+}
+
+fn meter(m: &MeterSpec) -> String {
+    match m {
+        MeterSpec::Disc { name, radius, .. } => format!("{name}: Disc (radius {})", radius.get()),
+        MeterSpec::Ring {
+            name,
+            structure,
+            points,
+        } => format!(
+            "{name}: Ring on `{structure}` ({} points, moving with it)",
+            points.len()
+        ),
     }
 }
 
@@ -234,9 +305,41 @@ impl fmt::Display for Plan {
             f,
             "  sources        {}",
             if self.sources > 0 {
-                format!("{} point sources + uniform external sink", self.sources)
+                format!(
+                    "{} point sources + uniform external sink (load pressures relative to the mean pressure)",
+                    self.sources
+                )
             } else {
                 "skipped".into()
+            }
+        )?;
+        for s in &self.source_laws {
+            writeln!(f, "    {s}")?;
+        }
+        writeln!(
+            f,
+            "  pressure       {}",
+            match self.pressure {
+                PressureSchedule::AtOutputs => "at outputs only".to_string(),
+                PressureSchedule::EveryStep(why) => format!("every step ({why})"),
+            }
+        )?;
+        writeln!(
+            f,
+            "  gauges         {}",
+            if self.gauges.is_empty() {
+                "none".to_string()
+            } else {
+                format!("{} (read at outputs)", self.gauges.join(", "))
+            }
+        )?;
+        writeln!(
+            f,
+            "  meters         {}",
+            if self.meters.is_empty() {
+                "none".to_string()
+            } else {
+                self.meters.join("; ")
             }
         )?;
         writeln!(

@@ -19,10 +19,13 @@
 //! feels the uniform body force `-(sum M) g / V` (the mean pressure gradient that supports the
 //! suspension), so total momentum is conserved. With walls the walls carry the weight.
 //!
-//! Tracer markers ([`crate::tracers`]) move by the same midpoint rule with no force. Only the stages in the
+//! Sources are spread at the half step, balanced by a uniform external sink; a pressure law
+//! ([`crate::loads`]) reads the lagged pressure `p^{n-1/2}` at its source. Tracer markers
+//! ([`crate::tracers`]) move by the same midpoint rule with no force. Only the stages in the
 //! [`Plan`] run; [`StageCounts`] records how often each ran, so a test can prove that a
 //! skipped stage never does.
 
+use crate::loads::{Gauge, Meter, PointSource, pressure_at, reference_pressure};
 use crate::mass::Mass;
 use crate::plan::Plan;
 use crate::tracers::Tracers;
@@ -31,6 +34,8 @@ use ib_grid::{CellField, FaceVector, Grid};
 use ib_ns::{FluidError, FluidSolver, FluidState, Forcing, StepInfo};
 use ib_structure::{Structure, TimeFunction};
 use thiserror::Error;
+
+mod access;
 
 /// A structure and its current configuration.
 #[derive(Debug)]
@@ -73,17 +78,6 @@ impl<const D: usize> Body<D> {
     pub fn half_positions(&self) -> &[[f64; D]] {
         &self.half
     }
-}
-
-/// A point source of fluid volume.
-#[derive(Clone, Debug)]
-pub struct PointSource<const D: usize> {
-    /// Name for logs.
-    pub name: String,
-    /// Position.
-    pub position: [f64; D],
-    /// Strength Q(t) (volume per unit time).
-    pub strength: TimeFunction,
 }
 
 /// How many times each optional stage has run.
@@ -158,6 +152,13 @@ pub struct Simulation<const D: usize> {
     bodies: Vec<Body<D>>,
     tracers: Tracers<D>,
     sources: Vec<PointSource<D>>,
+    gauges: Vec<Gauge<D>>,
+    meters: Vec<Meter<D>>,
+    /// Some source law reads the pressure: it is computed every step.
+    pressure_every_step: bool,
+    /// Whether the solver was last asked to compute the pressure.
+    pressure_on: bool,
+    pressure_requests: u64,
     body_force: [f64; D],
     gravity: [f64; D],
     weight_balance: [f64; D],
@@ -188,8 +189,12 @@ pub struct Setup<const D: usize> {
     pub bodies: Vec<Body<D>>,
     /// Tracer markers and their releases.
     pub tracers: Tracers<D>,
-    /// Point sources.
+    /// Point sources with their laws.
     pub sources: Vec<PointSource<D>>,
+    /// Pressure gauges.
+    pub gauges: Vec<Gauge<D>>,
+    /// Flow meters (a ring names its structure by its index in `bodies`).
+    pub meters: Vec<Meter<D>>,
     /// Uniform body force density.
     pub body_force: [f64; D],
     /// Gravitational acceleration acting on the excess mass of the structures.
@@ -251,7 +256,12 @@ impl<const D: usize> Simulation<D> {
             fluid: s.fluid,
             bodies: s.bodies,
             tracers: s.tracers,
+            pressure_every_step: s.sources.iter().any(|q| q.law.reads_pressure()),
+            pressure_on: true,
+            pressure_requests: 0,
             sources: s.sources,
+            gauges: s.gauges,
+            meters: s.meters,
             body_force: s.body_force,
             dt: s.dt,
             t: 0.0,
@@ -323,9 +333,11 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Whether the next steps compute the pressure (on at the start; the velocity does not
-    /// depend on it, so a driver turns it off between outputs).
+    /// depend on it, so a driver turns it off between outputs). A source law that reads the
+    /// pressure keeps it on every step whatever is asked here.
     pub fn set_pressure_output(&mut self, on: bool) {
-        self.solver.set_pressure_output(on);
+        self.pressure_on = on || self.pressure_every_step;
+        self.solver.set_pressure_output(self.pressure_on);
     }
 
     /// Total excess mass of all structures.
@@ -419,13 +431,25 @@ impl<const D: usize> Simulation<D> {
                 bv.set_fn(grid, inflow.axis, inflow.upper, |x| c * (inflow.profile)(x));
             }
         }
-        // 3. Sources at the half step, balanced by a uniform external sink.
+        // 3. Sources at the half step, balanced by a uniform external sink; pressure laws read
+        //    the lagged pressure p^{n-1/2} relative to the mean (see `crate::loads`).
         if let Some(s) = self.work.source.as_mut() {
             let _s = tracing::trace_span!("sources").entered();
             s.fill(0.0);
             let mut total = 0.0;
-            for src in &self.sources {
-                let q = src.strength.eval(t_half);
+            let p = &self.fluid.p;
+            let p_ref = if self.pressure_every_step {
+                reference_pressure(p)
+            } else {
+                0.0
+            };
+            for src in &mut self.sources {
+                let p_src = if src.law.reads_pressure() {
+                    pressure_at(kernel, grid, p, src.position, p_ref)
+                } else {
+                    0.0
+                };
+                let q = src.next_strength(p_src, t_half, dt);
                 total += q;
                 spread_cell(kernel, grid, &[src.position], &[q], s);
             }
@@ -451,6 +475,7 @@ impl<const D: usize> Simulation<D> {
             self.solver.step(&mut self.fluid, &forcing, dt)?
         };
         self.counts.fluid += 1;
+        self.pressure_requests += u64::from(self.pressure_on);
         self.counts.advection += u64::from(info.advection_evaluations);
         // 5. Full step of the points with J(X^{n+1/2}) (u^n + u^{n+1})/2.
         if moving {

@@ -40,12 +40,19 @@ fn invalid(text: &str, file: &Path, p: Problem) -> CaseError {
 }
 
 /// Line and column (1-based) of the problem's key: its first occurrence as a word after the
-/// anchor (the n-th occurrence of the anchor key), ignoring `//` comments. Falls back to 1:1.
+/// anchor (the n-th occurrence of the anchor key after the section key, or after the start),
+/// ignoring `//` comments. Falls back to 1:1.
 fn locate(text: &str, p: &Problem) -> (usize, usize) {
     let code = strip_comments(text);
     let mut from = 0;
+    if let Some(section) = p.section {
+        match find_word(&code, section, 0, 0) {
+            Some(i) => from = i,
+            None => return (1, 1),
+        }
+    }
     if let Some((akey, n)) = p.anchor {
-        match find_word(&code, akey, 0, n) {
+        match find_word(&code, akey, from, n) {
             Some(i) => from = i,
             None => return (1, 1),
         }
@@ -116,6 +123,7 @@ mod tests {
             field: "b.points".into(),
             key: "points",
             anchor: Some(("name", 1)),
+            section: None,
             message: String::new(),
         };
         assert_eq!(locate(text, &p), (4, 18));
@@ -123,6 +131,7 @@ mod tests {
             field: "cells".into(),
             key: "cells",
             anchor: None,
+            section: None,
             message: String::new(),
         };
         assert_eq!(locate(text, &q), (1, 1));

@@ -8,8 +8,10 @@ mod error;
 mod load;
 mod numbers;
 mod schema;
+mod schema_loads;
 mod validate;
 mod validate_flow;
+mod validate_loads;
 
 pub use error::CaseError;
 pub use load::{load, parse};

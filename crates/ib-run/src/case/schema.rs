@@ -6,6 +6,8 @@
 //! line and column of the bad value.
 
 use super::numbers::{AtLeast3, Finite, NonNegative, Positive};
+pub use super::schema_loads::{GaugeSpec, MeterSpec, SourceLawSpec};
+pub use crate::loads::Coupling;
 use ib_delta::KernelKind;
 use ib_ns::Advection;
 use ib_structure::{RestLength, SpringLaw, TimeFunction};
@@ -47,6 +49,12 @@ pub struct Case {
     /// uniform external sink spread over the whole domain.
     #[serde(default)]
     pub sources: Vec<SourceSpec>,
+    /// Pressure gauges (diagnostics columns `p_NAME`).
+    #[serde(default)]
+    pub gauges: Vec<GaugeSpec>,
+    /// Flow meters (diagnostics columns `q_NAME`).
+    #[serde(default)]
+    pub meters: Vec<MeterSpec>,
     /// Passive tracer markers carried by the flow.
     #[serde(default)]
     pub tracers: Vec<TracerSpec>,
@@ -351,16 +359,31 @@ fn zero_rest_length() -> RestLength {
     RestLength::Zero
 }
 
-/// A point source (positive) or sink (negative) of fluid volume.
+/// A point source (positive) or sink (negative) of fluid volume. Give exactly one of
+/// `strength` (a prescribed function of time) and `law` (a pressure law).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SourceSpec {
-    /// Name for logs.
+    /// Unique name (letters, digits and '_'): diagnostics columns `s_NAME` (and `pc_NAME`).
     pub name: String,
     /// Position of the source; it is spread onto the cells with the case's kernel.
     pub position: Vec<f64>,
-    /// Strength (volume per unit time) as a function of time.
-    pub strength: TimeFunction,
+    /// Strength (volume per unit time) as a function of time: `strength: Constant(0.1)`.
+    #[serde(default, deserialize_with = "some")]
+    pub strength: Option<TimeFunction>,
+    /// Strength from the pressure at the source: `law: Reservoir(..)` or `law: Windkessel(..)`.
+    #[serde(default, deserialize_with = "some")]
+    pub law: Option<SourceLawSpec>,
+    /// How a pressure law reads the pressure; left out: `SelfCorrected`.
+    #[serde(default, deserialize_with = "some")]
+    pub coupling: Option<Coupling>,
+}
+
+/// Reads an optional field given without `Some(..)`: `strength: Constant(0.1)`.
+fn some<'de, T: Deserialize<'de>, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<T>, D::Error> {
+    T::deserialize(d).map(Some)
 }
 
 /// Passive tracer markers.

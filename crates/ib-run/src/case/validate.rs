@@ -12,6 +12,9 @@ pub struct Problem {
     pub key: &'static str,
     /// Index of the enclosing list entry whose occurrence to search from, as (key, n).
     pub anchor: Option<(&'static str, usize)>,
+    /// The list the entry belongs to: the anchor is counted from the first occurrence of this
+    /// key (`None`: from the start of the file).
+    pub section: Option<&'static str>,
     /// The bad value and what is allowed.
     pub message: String,
 }
@@ -21,6 +24,7 @@ pub(crate) fn problem(field: String, key: &'static str, message: String) -> Prob
         field,
         key,
         anchor: None,
+        section: None,
         message,
     }
 }
@@ -151,6 +155,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             field: format!("structures[{i}].{field}"),
             key,
             anchor: Some(("name", i)),
+            section: Some("structures"),
             message,
         };
         if s.name.is_empty()
@@ -301,16 +306,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             }
         }
     }
-    for (i, s) in case.sources.iter().enumerate() {
-        len(format!("sources[{i}].position"), "position", &s.position)?;
-        if !inside(&s.position) {
-            return Err(problem(
-                format!("sources[{i}].position"),
-                "position",
-                format!("value {:?} lies outside the domain", s.position),
-            ));
-        }
-    }
+    super::validate_loads::validate_loads(case, d)?;
     for (i, t) in case.tracers.iter().enumerate() {
         let (a, b) = match t {
             TracerSpec::Line { start, end, .. } | TracerSpec::Bursts { start, end, .. } => {

@@ -1,0 +1,76 @@
+//! What the loads of a simulation read: sources, gauges, meters (see [`crate::loads`]).
+
+use super::Simulation;
+use crate::loads::{Gauge, Meter, PointSource, pressure_at, reference_pressure};
+
+impl<const D: usize> Simulation<D> {
+    /// The point sources, with their laws, current strengths and Windkessel pressures.
+    pub fn sources(&self) -> &[PointSource<D>] {
+        &self.sources
+    }
+
+    /// The source named `name`.
+    pub fn source(&self, name: &str) -> Option<&PointSource<D>> {
+        self.sources.iter().find(|s| s.name == name)
+    }
+
+    /// The pressure gauges.
+    pub fn gauges(&self) -> &[Gauge<D>] {
+        &self.gauges
+    }
+
+    /// The flow meters.
+    pub fn meters(&self) -> &[Meter<D>] {
+        &self.meters
+    }
+
+    /// The reference pressure: the mean of the last computed cell pressure.
+    pub fn reference_pressure(&self) -> f64 {
+        reference_pressure(&self.fluid.p)
+    }
+
+    /// The last computed pressure interpolated at `x`, relative to the reference.
+    ///
+    /// # Panics
+    /// If `x` breaks the kernel's clearance from a bounded side.
+    #[track_caller]
+    pub fn pressure_at(&self, x: [f64; D]) -> f64 {
+        pressure_at(
+            self.kernel,
+            &self.grid,
+            &self.fluid.p,
+            x,
+            self.reference_pressure(),
+        )
+    }
+
+    /// The pressures of all gauges (relative to the reference), in gauge order.
+    pub fn gauge_pressures(&self) -> Vec<f64> {
+        let p_ref = self.reference_pressure();
+        self.gauges
+            .iter()
+            .map(|g| pressure_at(self.kernel, &self.grid, &self.fluid.p, g.position, p_ref))
+            .collect()
+    }
+
+    /// The flux of `u^n` through meter `k`.
+    ///
+    /// # Panics
+    /// If there is no meter `k`.
+    #[track_caller]
+    pub fn meter_flux(&self, k: usize) -> f64 {
+        self.meters[k].flux(self.kernel, &self.grid, &self.fluid.u, &self.bodies)
+    }
+
+    /// How many steps asked the solver for the pressure: at outputs, or every step when a
+    /// source law reads it. (The multigrid solver computes it every step anyway; the periodic
+    /// FFT solver skips it when not asked.)
+    pub fn pressure_requests(&self) -> u64 {
+        self.pressure_requests
+    }
+
+    /// True if a source law reads the pressure, so every step computes it.
+    pub fn pressure_every_step(&self) -> bool {
+        self.pressure_every_step
+    }
+}
