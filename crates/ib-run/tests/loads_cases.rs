@@ -337,3 +337,26 @@ fn the_multigrid_plan_says_why_it_computes_the_pressure_every_step() {
         PressureSchedule::EveryStep("the multigrid projection is incremental in the pressure")
     );
 }
+
+#[test]
+fn a_ring_on_a_structure_too_close_to_a_wall_reads_nan_instead_of_panicking() {
+    let text = BASE
+        .replace(
+            "upper: [1.0, 1.0, 1.0])",
+            "upper: [1.0, 1.0, 1.0], boundary: [Periodic, Walls(NoSlip), Periodic])",
+        )
+        .replace(
+            "Sphere(center: [0.5, 0.5, 0.5], radius: 0.2, refinement: 1)",
+            "Points([[0.4, 0.5, 0.5], [0.6, 0.5, 0.5], [0.5, 0.05, 0.6]])",
+        )
+        .replace(
+            "LOADS",
+            r#"meters: [Ring(name: "v", structure: "heart", points: [0, 1, 2])],"#,
+        );
+    let c = parse(&text, Path::new("w.ron")).unwrap();
+    let mut sim = build::<3>(&c).unwrap();
+    assert!(sim.meter_flux(0).is_nan());
+    // The step itself reports the point (structure `heart`, point 2).
+    let e = sim.step().unwrap_err().to_string();
+    assert!(e.contains("heart") && e.contains("point 2"), "{e}");
+}

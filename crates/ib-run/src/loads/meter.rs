@@ -120,10 +120,13 @@ impl<const D: usize> Meter<D> {
     /// The flux `int u.n dA` of the face velocity `u` through the surface, with quadrature
     /// points `grid.h() / 2` apart. No allocation: the points are interpolated in batches.
     ///
+    /// A ring whose structure has a point closer to a bounded side than the kernel allows
+    /// gives NaN (the next step stops the run with that point's error); otherwise its surface
+    /// lies in the convex hull of allowed points, which is allowed too.
+    ///
     /// # Panics
-    /// As [`Meter::for_each_point`], and if a quadrature point breaks the kernel's clearance
-    /// along a bounded axis (the case loader checks discs; ring points are structure points,
-    /// checked every step, and the surface lies in their convex hull).
+    /// As [`Meter::for_each_point`], and if a disc's quadrature point breaks the kernel's
+    /// clearance along a bounded axis (the case loader and the build check discs).
     #[track_caller]
     pub fn flux(
         &self,
@@ -132,6 +135,12 @@ impl<const D: usize> Meter<D> {
         u: &FaceVector<D>,
         bodies: &[Body<D>],
     ) -> f64 {
+        if let MeterSurface::Ring { structure, .. } = &self.surface
+            && !grid.is_periodic()
+            && ib_delta::check_clearance(kernel, grid, &bodies[*structure].x).is_err()
+        {
+            return f64::NAN;
+        }
         let mut batch = Batch::<D> {
             kernel,
             grid,
