@@ -57,6 +57,25 @@ pub enum BuildError {
         /// What to change.
         advice: &'static str,
     },
+    /// The heart builder refused its parameters.
+    #[error("heart: {0}")]
+    Heart(ib_structure::builders::heart::HeartError),
+    /// A point of the built heart lies outside the domain (or too close to a bounded side).
+    #[error(
+        "heart: point {point} of `{part}` at {position:?} lies outside the domain {lower:?}..{upper:?} (or within the kernel's clearance of a bounded side): move `heart.center`, shrink the heart or enlarge the grid"
+    )]
+    HeartOutside {
+        /// The part's structure name.
+        part: &'static str,
+        /// Point index in the part.
+        point: usize,
+        /// Its position.
+        position: [f64; 3],
+        /// Lower corner of the domain.
+        lower: Vec<f64>,
+        /// Upper corner of the domain.
+        upper: Vec<f64>,
+    },
     /// A meter cannot be placed.
     #[error("meter `{name}`: {problem}")]
     Meter {
@@ -147,9 +166,25 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         .map(|f| inflow_of::<D>(f, &grid))
         .collect();
     let mut solver = solver;
-    let sources = crate::build_loads::sources::<D>(case, solver.as_mut(), &grid)?;
-    let gauges = crate::build_loads::gauges::<D>(case);
-    let meters = crate::build_loads::meters::<D>(case, &bodies, &grid)?;
+    // A heart adds its parts to the bodies and its loads to the case's (`crate::heart`).
+    let mut cavities = Vec::new();
+    let with_heart;
+    let loads_case = match &case.heart {
+        None => case,
+        Some(spec) => {
+            let e = crate::heart::expand(spec, case, bodies.len())?;
+            with_heart = e.with_loads(case);
+            let bodies3 = (&mut bodies as &mut dyn std::any::Any)
+                .downcast_mut::<Vec<Body<3>>>()
+                .expect("a heart case is 3D (checked on load)");
+            bodies3.extend(e.bodies);
+            cavities = e.cavities;
+            &with_heart
+        }
+    };
+    let sources = crate::build_loads::sources::<D>(loads_case, solver.as_mut(), &grid)?;
+    let gauges = crate::build_loads::gauges::<D>(loads_case);
+    let meters = crate::build_loads::meters::<D>(loads_case, &bodies, &grid)?;
     let markers = case
         .tracers
         .iter()
@@ -183,6 +218,7 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         sources,
         gauges,
         meters,
+        cavities,
         body_force,
         gravity,
         inflow,

@@ -137,12 +137,14 @@ pub fn run_built_with<const D: usize>(
     let plan_path = dir.join("plan.txt");
     write_atomic(&plan_path, format!("{plan}\n").as_bytes()).map_err(io_err(&plan_path))?;
     let mut out = Outputs::new(&sim, dir, plan.vtk);
-    out.write(&sim)?;
+    out.write(&sim, true)?;
+    let vtk_due = |k: usize| k % plan.vtk_interval == 0 || k == plan.steps;
+    let row_due = |k: usize| k % plan.output_interval == 0 || vtk_due(k);
     let start = Instant::now();
     for _ in 0..plan.steps {
         let t = sim.time();
         let next = sim.step_index() + 1;
-        sim.set_pressure_output(next % plan.output_interval == 0 || next == plan.steps);
+        sim.set_pressure_output(row_due(next));
         if let Err(source) = sim.step() {
             return Err(RunError::Step {
                 step: sim.step_index() + 1,
@@ -154,8 +156,8 @@ pub fn run_built_with<const D: usize>(
         obs.stepped(sim.step_index(), sim.time());
         each(&sim);
         let k = sim.step_index();
-        if k % plan.output_interval == 0 || k == plan.steps {
-            out.write(&sim)?;
+        if row_due(k) {
+            out.write(&sim, vtk_due(k))?;
         }
     }
     let wall_s = start.elapsed().as_secs_f64();
@@ -192,11 +194,16 @@ impl Outputs {
         }
     }
 
-    fn write<const D: usize>(&mut self, sim: &Simulation<D>) -> Result<(), RunError> {
+    /// Writes a diagnostics row, and the VTK files if `vtk_now` (and VTK is on).
+    fn write<const D: usize>(
+        &mut self,
+        sim: &Simulation<D>,
+        vtk_now: bool,
+    ) -> Result<(), RunError> {
         let _s = tracing::debug_span!("output", step = sim.step_index()).entered();
         let step = sim.step_index();
         let t = sim.time();
-        if self.vtk {
+        if self.vtk && vtk_now {
             let name = format!("fluid_{step:06}.vti");
             let path = self.dir.join(&name);
             let grid = sim.grid();

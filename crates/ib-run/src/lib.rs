@@ -22,8 +22,10 @@
 mod build;
 mod build_loads;
 pub mod case;
+pub mod cavity;
 pub mod diagnostics;
 mod driver;
+pub mod heart;
 mod initial;
 pub mod loads;
 pub mod mass;

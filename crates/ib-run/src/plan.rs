@@ -94,12 +94,40 @@ pub struct Plan {
     pub output_interval: usize,
     /// Whether VTK files are written.
     pub vtk: bool,
+    /// Steps between VTK outputs.
+    pub vtk_interval: usize,
 }
 
 impl Plan {
-    /// Decides the plan of a checked case.
+    /// Decides the plan of a checked case. A `heart` section is built to list its parts,
+    /// loads and meters (if it cannot be built, the plan lists none of them; the build then
+    /// reports why).
     pub fn new(case: &Case) -> Self {
-        let structures = case
+        let heart = case
+            .heart
+            .as_ref()
+            .and_then(|spec| crate::heart::expand(spec, case, 0).ok());
+        match heart {
+            None => Self::of(case, Vec::new()),
+            Some(e) => {
+                let parts = e
+                    .bodies
+                    .iter()
+                    .map(|b| StructurePlan {
+                        name: b.structure.name().to_string(),
+                        points: b.structure.len(),
+                        models: b.structure.models().iter().map(|m| m.name()).collect(),
+                        mass: None,
+                    })
+                    .collect();
+                Self::of(&e.with_loads(case), parts)
+            }
+        }
+    }
+
+    /// The plan of a case whose loads include the heart's, with the heart's parts.
+    fn of(case: &Case, heart_parts: Vec<StructurePlan>) -> Self {
+        let mut structures: Vec<StructurePlan> = case
             .structures
             .iter()
             .map(|s| StructurePlan {
@@ -120,6 +148,7 @@ impl Plan {
                 }),
             })
             .collect();
+        structures.extend(heart_parts);
         let tracers = case
             .tracers
             .iter()
@@ -201,6 +230,11 @@ impl Plan {
             steps: case.steps(),
             output_interval: case.output.interval.max(1),
             vtk: case.output.vtk,
+            vtk_interval: case
+                .output
+                .vtk_interval
+                .unwrap_or(case.output.interval)
+                .max(1),
         }
     }
 
@@ -369,7 +403,13 @@ impl fmt::Display for Plan {
             "  steps          {} (output every {}, VTK {})",
             self.steps,
             self.output_interval,
-            if self.vtk { "on" } else { "off" }
+            if !self.vtk {
+                "off".to_string()
+            } else if self.vtk_interval == self.output_interval {
+                "on".to_string()
+            } else {
+                format!("every {}", self.vtk_interval)
+            }
         )
     }
 }

@@ -25,6 +25,7 @@
 //! [`Plan`] run; [`StageCounts`] records how often each ran, so a test can prove that a
 //! skipped stage never does.
 
+use crate::cavity::Cavity;
 use crate::loads::{Gauge, Meter, PointSource, pressure_at, reference_pressure};
 use crate::mass::Mass;
 use crate::plan::Plan;
@@ -154,6 +155,11 @@ pub struct Simulation<const D: usize> {
     sources: Vec<PointSource<D>>,
     gauges: Vec<Gauge<D>>,
     meters: Vec<Meter<D>>,
+    /// `int_0^t q dt` of each meter (trapezoidal in time, every step).
+    meter_volumes: Vec<f64>,
+    /// The flux of each meter at the current time (the left end of the next trapezoid).
+    meter_fluxes: Vec<f64>,
+    cavities: Vec<Cavity>,
     /// Some source law reads the pressure: it is computed every step.
     pressure_every_step: bool,
     /// Whether the solver was last asked to compute the pressure.
@@ -195,6 +201,9 @@ pub struct Setup<const D: usize> {
     pub gauges: Vec<Gauge<D>>,
     /// Flow meters (a ring names its structure by its index in `bodies`).
     pub meters: Vec<Meter<D>>,
+    /// Cavities whose volumes are diagnostics (a cavity names its structure by its index in
+    /// `bodies`).
+    pub cavities: Vec<Cavity>,
     /// Uniform body force density.
     pub body_force: [f64; D],
     /// Gravitational acceleration acting on the excess mass of the structures.
@@ -243,7 +252,15 @@ impl<const D: usize> Simulation<D> {
                 0.0
             }
         });
+        let meter_fluxes: Vec<f64> = s
+            .meters
+            .iter()
+            .map(|m| m.flux(s.kernel, &s.grid, &s.fluid.u, &s.bodies))
+            .collect();
         Self {
+            meter_volumes: vec![0.0; meter_fluxes.len()],
+            meter_fluxes,
+            cavities: s.cavities,
             weight_balance,
             rho0,
             gravity: s.gravity,
@@ -498,6 +515,11 @@ impl<const D: usize> Simulation<D> {
         self.step += 1;
         self.t = self.step as f64 * dt;
         self.check_finite()?;
+        for (k, m) in self.meters.iter().enumerate() {
+            let q = m.flux(kernel, &self.grid, &self.fluid.u, &self.bodies);
+            self.meter_volumes[k] += 0.5 * dt * (self.meter_fluxes[k] + q);
+            self.meter_fluxes[k] = q;
+        }
         self.last_info = Some(info);
         Ok(info)
     }

@@ -36,7 +36,7 @@ both_dimensions! {
     gauges_read_a_hydrostatic_pressure_exactly => hydrostatic;
     gauges_read_the_stokes_pressure_of_a_source_sink_pair => source_sink_pair;
     disc_meters_measure_the_plug_flow_fraction_of_a_point_source => discs;
-    a_ring_meter_gives_the_flux_of_the_equivalent_disc => rings;
+    a_ring_carried_by_the_flow_sees_no_flux_through_it => rings;
 }
 
 /// A closed box with a uniform body force `b` and no viscosity: after the first step the
@@ -285,21 +285,20 @@ fn rings<const D: usize>() {
         moved > 0.0 && spread < 1e-6 * moved,
         "moved {moved}, spread {spread}"
     );
-    let polygon = if D == 3 {
-        20.0 * r * r * (2.0 * PI / 40.0).sin()
-    } else {
-        0.6
-    };
     let ring = sim.meter_flux(0);
-    let want = polygon * plug_flux(x_now);
-    // The disc of the same radius at the ring's first plane, scaled to the polygon's area and
-    // moved with the plug flow's linear change along x.
-    let disc = sim.meter_flux(2) * polygon / disc_area::<D>(r) * plug_flux(x_now) / plug_flux(5.0);
+    // The ring moves with the fluid, so no fluid crosses it: its flux, relative to its own
+    // motion, vanishes up to the transverse modes, while the fixed disc at its first plane
+    // sees the plug flux.
+    let disc = sim.meter_flux(2);
     let tol = 2.0 * mode_bound::<D>(3.0, disc_area::<D>(r)) + 1e-12;
     println!(
-        "{D}D ring: {ring:.12}, exact {want:.12}, disc equivalent {disc:.12}, bound {tol:.1e} (points moved {moved:.2e})"
+        "{D}D ring carried by the flow: {ring:.3e} (bound {tol:.1e}); fixed disc {disc:.12}, plug {:.12} (points moved {moved:.2e})",
+        disc_area::<D>(r) * plug_flux(5.0)
     );
-    assert!((ring - want).abs() < tol, "{ring} vs {want}");
-    assert!((ring - disc).abs() < tol, "{ring} vs disc {disc}");
+    assert!(ring.abs() < tol, "{ring}");
+    assert!(
+        (disc - disc_area::<D>(r) * plug_flux(5.0)).abs() < tol,
+        "disc {disc}"
+    );
     assert!((sim.meter_flux(1) + ring).abs() < 1e-14, "reversed loop");
 }

@@ -196,6 +196,7 @@ fn unchecked<const D: usize>(
         sources: vec![source],
         gauges: Vec::new(),
         meters: Vec::new(),
+        cavities: Vec::new(),
         body_force: [0.0; D],
         gravity: [0.0; D],
         inflow: Vec::new(),

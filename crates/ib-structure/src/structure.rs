@@ -74,6 +74,11 @@ impl<const D: usize> Structure<D> {
         &self.name
     }
 
+    /// Renames the structure (a driver gives built parts the names its outputs use).
+    pub fn set_name(&mut self, name: impl Into<String>) {
+        self.name = name.into();
+    }
+
     /// The initial (reference) positions.
     pub fn points(&self) -> &[[f64; D]] {
         &self.points

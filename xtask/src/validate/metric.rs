@@ -17,6 +17,8 @@ pub enum Check {
     AtLeast(f64),
     /// Passes if `|value| <= max`.
     AbsAtMost(f64),
+    /// Passes if `lo <= value <= hi`.
+    Between(f64, f64),
     /// Reported only; always passes.
     Report,
 }
@@ -56,6 +58,7 @@ impl Metric {
             }
             Check::AtLeast(m) => self.value >= m,
             Check::AbsAtMost(m) => self.value.abs() <= m,
+            Check::Between(lo, hi) => self.value >= lo && self.value <= hi,
             Check::Report => true,
         }
     }
@@ -65,6 +68,7 @@ impl Metric {
             Check::Relative { reference, rel } => (Some(reference), Some(rel), "relative"),
             Check::AtLeast(m) => (Some(m), None, "at_least"),
             Check::AbsAtMost(m) => (Some(0.0), Some(m), "absolute"),
+            Check::Between(lo, hi) => (Some(0.5 * (lo + hi)), Some(0.5 * (hi - lo)), "between"),
             Check::Report => (None, None, "report"),
         }
     }
@@ -74,6 +78,7 @@ impl Metric {
             Check::Relative { reference, rel } => format!("{reference:.6} ± {:.1}%", rel * 100.0),
             Check::AtLeast(m) => format!(">= {m}"),
             Check::AbsAtMost(m) => format!("|.| <= {m:e}"),
+            Check::Between(lo, hi) => format!("in [{lo}, {hi}]"),
             Check::Report => "reported".into(),
         }
     }
@@ -180,5 +185,7 @@ mod tests {
         assert!(!m(1.85, Check::AtLeast(1.9)).pass());
         assert!(!m(f64::NAN, Check::Report).pass());
         assert!(m(-0.001, Check::AbsAtMost(0.01)).pass());
+        assert!(m(0.5, Check::Between(0.45, 0.7)).pass());
+        assert!(!m(0.44, Check::Between(0.45, 0.7)).pass());
     }
 }

@@ -6,6 +6,7 @@ mod channels;
 mod falling_disk;
 mod filament;
 mod flag;
+mod heart;
 mod membrane;
 mod metric;
 mod oscillation;
@@ -72,6 +73,11 @@ const VALIDATIONS: &[Validation] = &[
         name: "filament",
         about: "flapping filament in a soap film: flapping needs mass, ~50 Hz, bistability",
         run: filament::run,
+    },
+    Validation {
+        name: "heart",
+        about: "Peskin's left heart: ejection fraction, valve regurgitation, volume bookkeeping, P-V loop",
+        run: heart::run,
     },
     Validation {
         name: "flag_uniform_flow",

@@ -8,9 +8,11 @@ mod error;
 mod load;
 mod numbers;
 mod schema;
+mod schema_heart;
 mod schema_loads;
 mod validate;
 mod validate_flow;
+mod validate_heart;
 mod validate_loads;
 
 pub use error::CaseError;

@@ -6,6 +6,7 @@
 //! line and column of the bad value.
 
 use super::numbers::{AtLeast3, Finite, NonNegative, Positive};
+pub use super::schema_heart::HeartSpec;
 pub use super::schema_loads::{GaugeSpec, MeterSpec, SourceLawSpec};
 pub use crate::loads::Coupling;
 use ib_delta::KernelKind;
@@ -55,6 +56,10 @@ pub struct Case {
     /// Flow meters (diagnostics columns `q_NAME`).
     #[serde(default)]
     pub meters: Vec<MeterSpec>,
+    /// A left heart with its loads (3D only): structures, sources, gauges, meters and
+    /// cavities added to those above.
+    #[serde(default, deserialize_with = "some")]
+    pub heart: Option<HeartSpec>,
     /// Passive tracer markers carried by the flow.
     #[serde(default)]
     pub tracers: Vec<TracerSpec>,
@@ -401,7 +406,7 @@ pub struct SourceSpec {
 }
 
 /// Reads an optional field given without `Some(..)`: `strength: Constant(0.1)`.
-fn some<'de, T: Deserialize<'de>, D: serde::Deserializer<'de>>(
+pub(crate) fn some<'de, T: Deserialize<'de>, D: serde::Deserializer<'de>>(
     d: D,
 ) -> Result<Option<T>, D::Error> {
     T::deserialize(d).map(Some)
@@ -457,6 +462,9 @@ pub struct OutputSpec {
     /// Write VTK files for ParaView (fluid ImageData, structure and tracer PolyData).
     #[serde(default = "default_true")]
     pub vtk: bool,
+    /// Steps between two VTK outputs (rows are also written then); left out: `interval`.
+    #[serde(default, deserialize_with = "some")]
+    pub vtk_interval: Option<usize>,
 }
 
 fn default_interval() -> usize {
@@ -472,6 +480,7 @@ impl Default for OutputSpec {
         Self {
             interval: default_interval(),
             vtk: true,
+            vtk_interval: None,
         }
     }
 }

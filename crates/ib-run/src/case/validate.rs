@@ -151,7 +151,8 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
     }
     let inside =
         |x: &[f64]| (0..d).all(|a| x[a] >= case.grid.lower[a] && x[a] <= case.grid.upper[a]);
-    let mut names = std::collections::HashSet::new();
+    super::validate_heart::validate_heart(case, d)?;
+    let mut names = super::validate_heart::reserved(case).0;
     for (i, s) in case.structures.iter().enumerate() {
         let at = |field: &str, key: &'static str, message: String| Problem {
             field: format!("structures[{i}].{field}"),
@@ -190,7 +191,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                 "name",
                 "name",
                 format!(
-                    "value {:?} is used twice: structure names must be unique",
+                    "value {:?} is used twice (or is the name of a heart part): structure names must be unique",
                     s.name
                 ),
             ));

@@ -9,6 +9,7 @@ use std::collections::HashSet;
 /// Checks sources, gauges and meters; `d` is the dimension (already checked).
 pub fn validate_loads(case: &Case, d: usize) -> Result<(), Problem> {
     let mut columns = structure_columns(case);
+    columns.extend(super::validate_heart::reserved(case).1);
     for (i, s) in case.sources.iter().enumerate() {
         let at = entry("sources", i);
         let field = |f: &str| format!("sources[{i}].{f}");
@@ -66,7 +67,7 @@ pub fn validate_loads(case: &Case, d: usize) -> Result<(), Problem> {
     for (i, m) in case.meters.iter().enumerate() {
         let at = entry("meters", i);
         let field = |f: &str| format!("meters[{i}].{f}");
-        check_name(&at, "meters", i, m.name(), &mut columns, &["q"])?;
+        check_name(&at, "meters", i, m.name(), &mut columns, &["q", "vq"])?;
         match m {
             MeterSpec::Disc {
                 center,

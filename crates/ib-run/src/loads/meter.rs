@@ -18,6 +18,14 @@
 //!   travel), cut into `ceil(|t| / spacing)` pieces sampled at their midpoints.
 //!
 //! The sign: positive along `normal` for a disc, along the right-hand normal for a ring.
+//!
+//! **A ring measures the flow relative to itself**: `Q = int (u - w).n dA`, with `w` the
+//! velocity of the moving surface, linear on each fan triangle (segment in 2D) between the
+//! velocities `J u (X_i)` of its loop points and, at the centroid, their mean. The `w` part is
+//! integrated exactly (`A . (w_c + w_i + w_{i+1}) / 3` per fan triangle). So a valve ring that
+//! moves with the fluid, as the base of a contracting ventricle does, measures only the blood
+//! that crosses it, and a cavity closed over the loop changes its volume by the measured
+//! volumes (up to leaks through its walls).
 
 use crate::simulation::Body;
 use ib_delta::{KernelKind, interpolate_vector};
@@ -153,8 +161,52 @@ impl<const D: usize> Meter<D> {
         };
         self.for_each_point(0.5 * grid.h(), bodies, |x, w| batch.push(x, w));
         batch.flush();
-        batch.sum
+        match &self.surface {
+            MeterSurface::Disc { .. } => batch.sum,
+            MeterSurface::Ring { structure, points } => {
+                batch.sum - surface_flux(kernel, grid, u, &bodies[*structure].x, points)
+            }
+        }
     }
+}
+
+/// `int w.n dA` over a ring's surface moving with its loop points (see the module doc).
+fn surface_flux<const D: usize>(
+    kernel: KernelKind,
+    grid: &Grid<D>,
+    u: &FaceVector<D>,
+    x: &[[f64; D]],
+    idx: &[usize],
+) -> f64 {
+    let loop_x: Vec<[f64; D]> = idx.iter().map(|&i| x[i]).collect();
+    let mut w = vec![[0.0; D]; loop_x.len()];
+    interpolate_vector(kernel, grid, u, &loop_x, &mut w);
+    let dot = |a: [f64; D], b: [f64; D]| (0..D).map(|d| a[d] * b[d]).sum::<f64>();
+    if D == 2 {
+        return (1..loop_x.len())
+            .map(|i| {
+                let t: [f64; D] = std::array::from_fn(|d| loop_x[i][d] - loop_x[i - 1][d]);
+                let n: [f64; D] = std::array::from_fn(|d| if d == 0 { t[1] } else { -t[0] });
+                let mid: [f64; D] = std::array::from_fn(|d| 0.5 * (w[i][d] + w[i - 1][d]));
+                dot(mid, n)
+            })
+            .sum();
+    }
+    let k = loop_x.len() as f64;
+    let mean = |v: &[[f64; D]]| -> [f64; D] {
+        std::array::from_fn(|d| v.iter().map(|p| p[d]).sum::<f64>() / k)
+    };
+    let (c, wc) = (mean(&loop_x), mean(&w));
+    (0..loop_x.len())
+        .map(|i| {
+            let j = (i + 1) % loop_x.len();
+            let a: [f64; D] = std::array::from_fn(|d| loop_x[i][d] - c[d]);
+            let b: [f64; D] = std::array::from_fn(|d| loop_x[j][d] - c[d]);
+            let area = cross(a, b).map(|v| 0.5 * v);
+            let wm: [f64; D] = std::array::from_fn(|d| (wc[d] + w[i][d] + w[j][d]) / 3.0);
+            dot(wm, area)
+        })
+        .sum()
 }
 
 const BATCH: usize = 64;

@@ -1,6 +1,7 @@
 //! What the loads of a simulation read: sources, gauges, meters (see [`crate::loads`]).
 
 use super::Simulation;
+use crate::cavity::Cavity;
 use crate::loads::{Gauge, Meter, PointSource, pressure_at, reference_pressure};
 
 impl<const D: usize> Simulation<D> {
@@ -59,7 +60,31 @@ impl<const D: usize> Simulation<D> {
     /// If there is no meter `k`.
     #[track_caller]
     pub fn meter_flux(&self, k: usize) -> f64 {
-        self.meters[k].flux(self.kernel, &self.grid, &self.fluid.u, &self.bodies)
+        self.meter_fluxes[k]
+    }
+
+    /// The volume that has passed meter `k` since t = 0: the flux integrated over every step
+    /// by the trapezoidal rule.
+    ///
+    /// # Panics
+    /// If there is no meter `k`.
+    #[track_caller]
+    pub fn meter_volume(&self, k: usize) -> f64 {
+        self.meter_volumes[k]
+    }
+
+    /// The cavities whose volumes are diagnostics.
+    pub fn cavities(&self) -> &[Cavity] {
+        &self.cavities
+    }
+
+    /// The current volume of cavity `k`.
+    ///
+    /// # Panics
+    /// If there is no cavity `k`.
+    #[track_caller]
+    pub fn cavity_volume(&self, k: usize) -> f64 {
+        self.cavities[k].volume(&self.bodies)
     }
 
     /// How many steps asked the solver for the pressure: at outputs, or every step when a

@@ -75,7 +75,7 @@ pub struct MuscleParams {
 /// The left ventricle: nested truncated prolate spheroids, open at the base.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct VentricleParams {
     /// Endocardial equatorial semi-axis `a`, cm.
     pub radius: f64,
@@ -109,7 +109,7 @@ pub struct VentricleParams {
 /// ring; two layers on the spherical body, one on the neck.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct AtriumParams {
     /// Radius of the spherical body (inner layer), cm.
     pub radius: f64,
@@ -133,7 +133,7 @@ pub struct AtriumParams {
 /// chordae to two papillary tips.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct MitralValveParams {
     /// Ring (annulus) radius, cm.
     pub ring_radius: f64,
@@ -167,7 +167,7 @@ pub struct MitralValveParams {
 /// The aortic valve: three cusps in the aortic ring, closed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct AorticValveParams {
     /// Ring (annulus) radius, cm; also the aorta's radius.
     pub ring_radius: f64,
@@ -185,7 +185,7 @@ pub struct AorticValveParams {
 /// A capped vessel (the ascending aorta).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct AortaParams {
     /// Length from the aortic ring to the cap, cm.
     pub length: f64,
@@ -198,7 +198,7 @@ pub struct AortaParams {
 /// The pulmonary veins: vertical capped tubes on the atrial roof.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct PulmonaryVeinParams {
     /// Number of veins, 2 or 4.
     pub count: usize,
@@ -217,13 +217,19 @@ pub struct PulmonaryVeinParams {
 /// [module documentation](super).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct LeftHeartParams {
     /// Target distance between neighbouring points along and across fibers, cm. Pass `h/2`
-    /// for a grid of spacing `h` (Peskin's rule against leaks).
+    /// for a grid of spacing `h` (Peskin's rule against leaks). Not read from a serialized
+    /// form (a case file gives it beside the parameters, defaulting to `h/2`).
+    #[cfg_attr(feature = "serde", serde(skip_deserializing))]
     pub spacing: f64,
-    /// Centre of the heart's bounding box, cm.
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_array"))]
+    /// Centre of the heart's bounding box, cm. Not read from a serialized form (a case file
+    /// gives it beside the parameters, defaulting to the domain's centre).
+    #[cfg_attr(
+        feature = "serde",
+        serde(skip_deserializing, with = "crate::serde_array")
+    )]
     pub center: [f64; 3],
     /// Left ventricle.
     pub ventricle: VentricleParams,
@@ -242,6 +248,28 @@ pub struct LeftHeartParams {
     /// Atrial activation level `a(t)`, with values in `[0, 1]`.
     pub atrium_activation: TimeFunction,
 }
+
+/// The parts' defaults are those of [`LeftHeartParams::default`], so that a serialized form
+/// may give only the fields it changes (except inside [`MuscleParams`], which is given whole:
+/// the ventricle's and the atrium's defaults differ).
+macro_rules! part_default {
+    ($($ty:ident => $field:ident),* $(,)?) => {
+        $(impl Default for $ty {
+            fn default() -> Self {
+                LeftHeartParams::default().$field
+            }
+        })*
+    };
+}
+
+part_default!(
+    VentricleParams => ventricle,
+    AtriumParams => atrium,
+    MitralValveParams => mitral_valve,
+    AorticValveParams => aortic_valve,
+    AortaParams => aorta,
+    PulmonaryVeinParams => pulmonary_veins,
+);
 
 /// Heart period at 72 beats per minute, s.
 pub const HEART_PERIOD: f64 = 60.0 / 72.0;
