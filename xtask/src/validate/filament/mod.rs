@@ -12,7 +12,10 @@
 //!   (within 0.02 L) while the second keeps flapping (amplitude above 0.1 L);
 //! - `spread`: the massive filament with its mass spread onto the grid (variable density): its
 //!   frequency must agree with `massive`'s within 10%;
-//! - `massive_fine`: `massive` on a 1.5x finer grid: the frequency's grid convergence (reported).
+//! - `massive_coarse`: `massive` on a 1.5x coarser grid (64 x 128), same dt: the frequency's
+//!   grid convergence (reported). A 1.5x finer grid at the same dt is unstable (the explicit
+//!   limit shrinks with h: 144 x 288 at dt = 2e-5 left the domain within 48 steps), and at a
+//!   smaller dt it would cost more than the rest of the validation together.
 //!
 //! Pictures (PNG) of the `massive` run at its last tip up-crossing of the anchor line, and the
 //! tip trajectories; the `massive` run also writes its ParaView series.
@@ -111,7 +114,7 @@ fn final_excursion(r: &Record, l: f64) -> f64 {
 fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let (l, _) = length_and_speed(base)?;
     let cells = [base.grid.cells[0], base.grid.cells[1]];
-    let fine = [cells[0] * 3 / 2, cells[1] * 3 / 2];
+    let coarse = [cells[0] * 2 / 3, cells[1] * 2 / 3];
     let end = base.time.end_time.get();
     let large = 0.1 * l;
     let mut massive = variant("massive", MassModel::Penalty, large, cells, end);
@@ -126,18 +129,18 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
         variant("spread", MassModel::Spread, large, cells, end),
         at_bistable("bistable_small", 0.01 * l, None),
         variant("massless", MassModel::None, large, cells, 0.75 * end),
-        variant("massive_fine", MassModel::Penalty, large, fine, end),
+        variant("massive_coarse", MassModel::Penalty, large, coarse, end),
         at_bistable("bistable_shaken", 0.01 * l, Some(0.1 * l)),
     ];
     let records = run_all(base, &variants, out)?;
-    let [massive, spread, small, massless, fine_run, shaken] = &records[..] else {
+    let [massive, spread, small, massless, coarse_run, shaken] = &records[..] else {
         unreachable!("six variants")
     };
     pictures::write(out, base, massive, &records)?;
     let mut m = Vec::new();
     let (f, amp) = flapping(massive, l);
     let (f_spread, _) = flapping(spread, l);
-    let (f_fine, _) = flapping(fine_run, l);
+    let (f_coarse, _) = flapping(coarse_run, l);
     let nan = f64::NAN;
     m.push(Metric::new(
         "massive_amplitude",
@@ -192,17 +195,17 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
         ),
     ));
     m.push(Metric::new(
-        "frequency_hz_fine",
-        f_fine.unwrap_or(nan),
+        "frequency_hz_coarse",
+        f_coarse.unwrap_or(nan),
         Check::Report,
         format!(
-            "massive on {} x {}: relative change from {} x {}: {:.3}",
-            fine[0],
-            fine[1],
+            "massive on {} x {}; the {} x {} frequency differs from it by {:.3} (relative)",
+            coarse[0],
+            coarse[1],
             cells[0],
             cells[1],
-            match (f, f_fine) {
-                (Some(a), Some(b)) => (b - a) / a,
+            match (f, f_coarse) {
+                (Some(a), Some(b)) => (a - b) / b,
                 _ => nan,
             }
         ),
@@ -220,8 +223,8 @@ fn full(base: &Case, out: &Path) -> anyhow::Result<Vec<Metric>> {
         massive.wall_s / periods,
         Check::Report,
         format!(
-            "massive run: {:.0} s for {periods:.1} periods; spread {:.0} s, fine {:.0} s",
-            massive.wall_s, spread.wall_s, fine_run.wall_s
+            "massive run: {:.0} s for {periods:.1} periods; spread {:.0} s, coarse {:.0} s",
+            massive.wall_s, spread.wall_s, coarse_run.wall_s
         ),
     ));
     Ok(m)

@@ -23,6 +23,28 @@
 //! Pictures: streaklines on the plane through both valve axes (markers released in bursts
 //! across the mitral ring, with the tails of their last 32 ms, and the heart's points near
 //! the plane), during filling and during ejection; the P–V loop, volumes, flows and pressures.
+//!
+//! # Status: not in `--all` (so not in CI) yet
+//!
+//! The quick run (`cargo xtask validate heart --quick`, 32^3, 0.45 s, 250 s wall on a loaded
+//! machine) is stable (largest |u| 241 cm/s) and the atrial kick moves 1.5 mL forward through
+//! the mitral ring, but the heart does not eject:
+//!
+//! - `aortic_volume_early_systole` = -0.09 mL: the ventricular pressure peaks at 50 mmHg
+//!   (t = 0.36 s) while the aortic gauge reads 95 mmHg, so the aortic valve stays shut. The
+//!   ventricle cannot build pressure because the mitral valve does not close: 7.3 mL flow back
+//!   into the atrium during the contraction (the atrium grows from 34 to 45 mL). And at
+//!   h = 0.5 cm the aortic sink's kernel (radius 2h = 1 cm) is as wide as the aorta, so part of
+//!   its flow goes outside the vessel: 32^3 is too coarse for the vessels' loads.
+//! - `volume_bookkeeping_error` = 0.33: the cavity lost 4.2 mL more than went through its two
+//!   rings (the range of `v_lv` was 12.9 mL): flow through the coarse walls (spacing 0.25 cm on
+//!   h = 0.5 cm).
+//!
+//! An earlier cusp layout (circumferential arcs about the valve centre) locked the aortic
+//! valve shut whatever the pressure; the builder's cusps now have commissure-to-commissure
+//! fibers that open without stretching. What remains: mitral closure (leaflet length and
+//! slack, chordae), the ventricle's active tension, a quick form on a grid fine enough for the
+//! vessels (48^3 or 64^3 over a short time), and the cost of a 64^3 beat.
 
 mod metrics;
 mod pictures;

@@ -1,19 +1,26 @@
 //! The aortic valve: three cusps in the aortic ring, in the closed position.
 //!
-//! In the ring's plane (centre `O`, angle `psi` from `+x`), cusp `k` spans the sector between
-//! the commissures at `120 k` and `120 (k + 1)` degrees. Its free edges are the two lines
-//! parallel to the sector's radii at distance `g/2` (`g` the coaptation gap), which meet at the
-//! cusp's apex, `g / (2 sin 60)` from the centre on the sector's bisector: neighbouring free
-//! edges are `g` apart and the three apexes form a triangle of side `g` around the centre.
-//! The belly sags towards the ventricle:
+//! In the ring's plane (centre `O`), cusp `k` spans the ring between the commissures `A` and
+//! `B`, ring points at `120 k` and `120 (k + 1)` degrees. Its free edge runs from `A` straight
+//! to the cusp's apex and on to `B`; the apex lies on the sector's bisector,
+//! `g / (2 sin 60)` from the centre (`g` the coaptation gap), so the three apexes form a
+//! triangle of side `g` around the centre and neighbouring free edges open from 0 at their
+//! commissure to `g` there.
+//!
+//! The fibers run **from commissure to commissure**, as the collagen of real cusps: row
+//! `sigma` in `(0, 1]` is, in the plane, the blend `(1 - sigma) arc(lambda) + sigma
+//! edge(lambda)` of the ring arc and the free edge (`lambda` in `[0, 1]` from `A` to `B`),
+//! sagging towards the ventricle as
 //!
 //! ```text
-//! z(r, psi) = -D sin(pi lambda) sin(pi (r_a - r) / (r_a - r_apex))
+//! z(sigma, lambda) = -D sin(pi sigma) sin(pi lambda)
 //! ```
 //!
-//! with `lambda` in `[0, 1]` across the cusp between its free edges at radius `r`. The cusp is
-//! meshed by arcs of constant `r` (circumferential fibers, as the collagen of real cusps)
-//! joined by zippers (radial links).
+//! Every row is about as long as the ring arc between the commissures (the arc is
+//! `2 pi r_a / 3 = 2.09 r_a`, the free edge about `2 r_a`), so the cusps can open against the
+//! aortic wall without stretching their fibers. (Arcs of constant radius about the centre, an
+//! earlier layout, lock the valve shut: opening moves them outwards and stretches them.)
+//! Rows share the commissure points and are joined by zippers (radial links).
 
 use std::f64::consts::PI;
 
@@ -42,49 +49,70 @@ pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> AorticBuild {
     let r_apex = 0.5 * gap / (PI / 3.0).sin();
     let depth = av.belly_depth * r_a;
     let step = ZIP_ROW * s;
-    let slope = depth * PI / (r_a - r_apex);
-    let stretch = (1.0 + slope * slope).sqrt();
-    // Radii of the arcs: the first one closer (the ring's chords are up to `s`), then
-    // uniform, down to the apex.
-    let ring_chord = 2.0 * r_a * (PI / g.count as f64).sin();
-    let first = (zip_gap(ring_chord, step, s) / stretch).min(r_a - r_apex);
-    let rest = r_a - first - r_apex;
-    let n_rest = ((rest * stretch / (ZIP_GAP * s)).ceil() as usize).max(1);
-    let mut radii = vec![r_a - first];
-    radii.extend((1..=n_rest).map(|i| r_a - first - rest * i as f64 / n_rest as f64));
-    radii.dedup_by(|b, a| (*a - *b).abs() < 1e-12);
     let third = g.count / 3;
     let st = Stiffness {
         fiber: av.fiber_stiffness,
         cross: av.cross_stiffness,
     };
+    let c = g.center;
+    let at = |r: f64, psi: f64, z: f64| [c[0] + r * psi.cos(), c[1] + r * psi.sin(), c[2] + z];
+    // Rows: as many as keep the gap between neighbouring rows at mid-span below the zipper's
+    // limit (the first one below the limit next to the ring's chords).
+    let ring_chord = 2.0 * r_a * (PI / g.count as f64).sin();
+    let limit = (ZIP_GAP * s).min(zip_gap(ring_chord, step, s));
+    let mid = |sigma: f64| {
+        let r = r_a + sigma * (r_apex - r_a);
+        [r, -depth * (PI * sigma).sin()]
+    };
+    let rows = (1..)
+        .find(|&n: &usize| {
+            (1..=n).all(|j| {
+                let (a, b) = (mid((j - 1) as f64 / n as f64), mid(j as f64 / n as f64));
+                (a[0] - b[0]).hypot(a[1] - b[1]) <= limit
+            })
+        })
+        .expect("a finite row count reaches any positive gap");
     for k in 0..3 {
-        let psi_k = g.angle(k * third);
-        let point = |r: f64, lam: f64| {
-            let half = (0.5 * gap / r).min(1.0).asin();
-            let psi = psi_k + half + lam * (2.0 * PI / 3.0 - 2.0 * half);
-            let tr = (r_a - r) / (r_a - r_apex);
-            let z = -depth * (PI * lam).sin() * (PI * tr).sin();
-            [
-                g.center[0] + r * psi.cos(),
-                g.center[1] + r * psi.sin(),
-                g.center[2] + z,
-            ]
+        let (ia, ib) = (k * third, ((k + 1) * third) % g.count);
+        let (psi_a, span) = (g.angle(k * third), 2.0 * PI / 3.0);
+        let (pa, pbb) = (g.points()[ia], g.points()[ib]);
+        let apex = at(r_apex, psi_a + 0.5 * span, 0.0);
+        let lerp = |u: [f64; 3], v: [f64; 3], t: f64| -> [f64; 3] {
+            std::array::from_fn(|d| u[d] + t * (v[d] - u[d]))
         };
-        let mut top: Vec<usize> = (0..=third)
+        let point = |sigma: f64, lam: f64| {
+            let arc = at(r_a, psi_a + lam * span, 0.0);
+            let edge = if lam <= 0.5 {
+                lerp(pa, apex, 2.0 * lam)
+            } else {
+                lerp(apex, pbb, 2.0 * lam - 1.0)
+            };
+            let mut q = lerp(arc, edge, sigma);
+            q[2] = c[2] - depth * (PI * sigma).sin() * (PI * lam).sin();
+            q
+        };
+        let (a, b) = (ring[ia], ring[ib]);
+        let mut sheet = SheetBuilder::new(format!("cusp {k}"), false, st);
+        let mut top: Vec<usize> = (1..third)
             .map(|m| ring[(k * third + m) % g.count])
             .collect();
-        let mut sheet = SheetBuilder::new(format!("cusp {k}"), false, st);
-        sheet.mark_row(&top, false, Kind::Fiber(1.0));
-        for (j, &r) in radii.iter().enumerate() {
-            let row: Vec<usize> = if j + 1 == radii.len() {
-                vec![pb.push(point(r_apex, 0.5))]
-            } else {
-                let ids = pb.extend(resample(|lam| point(r, lam), step));
-                sheet.mark_row(&ids, false, Kind::Fiber(1.0));
-                ids
-            };
+        let with_ends = |row: &[usize]| {
+            let mut v = vec![a];
+            v.extend_from_slice(row);
+            v.push(b);
+            v
+        };
+        sheet.mark_row(&with_ends(&top), false, Kind::Fiber(1.0));
+        for j in 1..=rows {
+            let sigma = j as f64 / rows as f64;
+            let pts = resample(|lam| point(sigma, lam), step);
+            let row = pb.extend(pts[1..pts.len() - 1].iter().copied());
+            sheet.mark_row(&with_ends(&row), false, Kind::Fiber(1.0));
+            sheet.triangles.push([a, top[0], row[0]]);
             sheet.triangles.extend(zip(&top, &row, &pb.points, false));
+            sheet
+                .triangles
+                .push([top[top.len() - 1], b, row[row.len() - 1]]);
             top = row;
         }
         pb.sheets.push(sheet);

@@ -45,9 +45,10 @@
 //!   chorda to the nearer of two papillary tips, under the commissures at depth
 //!   `papillary_depth`. The tips are points of the valve held by stiff [`Tethers`] to **fixed**
 //!   targets (their initial positions), not attached to the ventricular wall.
-//! - **Aortic valve.** Three cusps in the aortic ring, closed: their free edges are straight,
-//!   `coaptation_gap` spacings apart, meeting nearly at the centre; the bellies sag towards the
-//!   ventricle by `belly_depth` ring radii.
+//! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
+//!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
+//!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by
+//!   `belly_depth` ring radii.
 //! - **Aorta and pulmonary veins.** Vertical tubes (the aorta of the aortic ring's radius,
 //!   `count` veins on the roof) with flat caps: blind ends where the sink and the sources go.
 //!
@@ -82,8 +83,10 @@
 //!   The apical caps have circumferential fibers; the base plate is passive, with the ring
 //!   loops as stiff annulus fibers.
 //! - **Atrium**: circumferential fibers (the rows) on both layers; the roof is passive.
-//! - **Valves**: circumferential fibers (leaflet rows of constant depth, cusp arcs of constant
-//!   radius, resampled at `0.7 s`) joined by zippers, whose links are the radial fibers.
+//! - **Valves**: circumferential fibers (leaflet rows of constant depth; cusp rows from
+//!   commissure to commissure, about as long as the ring arc between them, so that the cusps
+//!   open without stretching; resampled at `0.7 s`) joined by zippers, whose links are the
+//!   radial fibers.
 //!   **Vessels**: circumferential fibers with (zigzag) axial links; flat caps of rings.
 //!
 //! **Activation.** The fibers of the ventricle and of the atrium carry the chamber's
@@ -153,10 +156,10 @@
 //! | left ventricle (3 layers, caps, base plate) | 37 662 |
 //! | left atrium | 8 829 |
 //! | mitral valve | 1 912 |
-//! | aortic valve | 882 |
+//! | aortic valve | 1 683 |
 //! | aorta | 2 637 |
 //! | pulmonary veins | 2 184 |
-//! | **total** | **54 106** |
+//! | **total** | **54 907** |
 //!
 //! The bounding box is 8.1 x 7.2 x 12.3 cm (at least 1.8 cm from the faces of a 16 cm cube).
 //! The polyhedral cavity is inscribed in the exact truncated spheroid: relative volume error
