@@ -80,14 +80,22 @@ fn the_documented_example_parses_builds_and_names_its_columns() {
     let tail: Vec<&str> = cols
         .iter()
         .rev()
-        .take(7)
+        .take(9)
         .rev()
         .map(|s| s.as_str())
         .collect();
     assert_eq!(
         tail,
         [
-            "p_lv", "q_mitral", "q_valve", "s_jet", "s_vein", "s_aorta", "pc_aorta"
+            "p_lv",
+            "q_mitral",
+            "q_valve",
+            "vq_mitral",
+            "vq_valve",
+            "s_jet",
+            "s_vein",
+            "s_aorta",
+            "pc_aorta"
         ]
     );
     let plan = sim.plan().to_string();

@@ -238,6 +238,9 @@ fn parameters_round_trip_through_ron() {
     let text = ron::to_string(&p).unwrap();
     let back: LeftHeartParams = ron::from_str(&text).unwrap();
     assert_eq!(p, back);
-    let typo = text.replacen("spacing", "spaceing", 1);
+    // The spacing and the centre are not serialized (a case gives them beside the rest).
+    assert!(!text.contains("spacing") && !text.contains("center"));
+    let typo = text.replacen("half_length", "half_lenght", 1);
+    assert_ne!(typo, text);
     assert!(ron::from_str::<LeftHeartParams>(&typo).is_err());
 }

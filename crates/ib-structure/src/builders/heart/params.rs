@@ -220,16 +220,13 @@ pub struct PulmonaryVeinParams {
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct LeftHeartParams {
     /// Target distance between neighbouring points along and across fibers, cm. Pass `h/2`
-    /// for a grid of spacing `h` (Peskin's rule against leaks). Not read from a serialized
+    /// for a grid of spacing `h` (Peskin's rule against leaks). Not part of the serialized
     /// form (a case file gives it beside the parameters, defaulting to `h/2`).
-    #[cfg_attr(feature = "serde", serde(skip_deserializing))]
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub spacing: f64,
-    /// Centre of the heart's bounding box, cm. Not read from a serialized form (a case file
+    /// Centre of the heart's bounding box, cm. Not part of the serialized form (a case file
     /// gives it beside the parameters, defaulting to the domain's centre).
-    #[cfg_attr(
-        feature = "serde",
-        serde(skip_deserializing, with = "crate::serde_array")
-    )]
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub center: [f64; 3],
     /// Left ventricle.
     pub ventricle: VentricleParams,
