@@ -84,7 +84,10 @@ pub(crate) fn sources<const D: usize>(
                     },
                 });
             }
-            if amplification > WARN_AMPLIFICATION {
+            // Self-corrected, the factor is about 1 - (R + Z) dt / L: the source's own mode
+            // relaxes over the fluid's inertial time L / (R + Z), many steps at IB time steps.
+            // That is the physics, not a numerical instability; only the lag can be one.
+            if amplification > WARN_AMPLIFICATION && coupling == Coupling::Lagged {
                 tracing::warn!(
                     source = %s.name,
                     amplification,
