@@ -160,53 +160,64 @@ impl<const D: usize> Meter<D> {
             sum: 0.0,
         };
         self.for_each_point(0.5 * grid.h(), bodies, |x, w| batch.push(x, w));
-        batch.flush();
-        match &self.surface {
-            MeterSurface::Disc { .. } => batch.sum,
-            MeterSurface::Ring { structure, points } => {
-                batch.sum - surface_flux(kernel, grid, u, &bodies[*structure].x, points)
-            }
+        if let MeterSurface::Ring { structure, points } = &self.surface {
+            // The moving surface's own flux, a weighted sum of the loop points' velocities.
+            surface_weights(&bodies[*structure].x, points, |x, w| {
+                batch.push(x, w.map(|v| -v));
+            });
         }
+        batch.flush();
+        batch.sum
     }
 }
 
-/// `int w.n dA` over a ring's surface moving with its loop points (see the module doc).
-fn surface_flux<const D: usize>(
-    kernel: KernelKind,
-    grid: &Grid<D>,
-    u: &FaceVector<D>,
+/// `int w.n dA` over a ring's surface moving with its loop points, written as
+/// `sum_i w_i . W_i` with `w_i = J u (X_i)`: calls `f(X_i, W_i)`. In 3D, with `A_i` the
+/// vector area of fan triangle `(c, X_i, X_{i+1})` and the centroid's velocity the mean of
+/// the `w_i`, `sum_i A_i . (w_c + w_i + w_{i+1}) / 3` gives
+/// `W_i = (A_{i-1} + A_i + sum_j A_j / k) / 3`; in 2D each segment's normal weight
+/// `n_s = (t_y, -t_x)` is shared by its ends, `W_i = (n_{i-1} + n_i) / 2`.
+fn surface_weights<const D: usize>(
     x: &[[f64; D]],
     idx: &[usize],
-) -> f64 {
-    let loop_x: Vec<[f64; D]> = idx.iter().map(|&i| x[i]).collect();
-    let mut w = vec![[0.0; D]; loop_x.len()];
-    interpolate_vector(kernel, grid, u, &loop_x, &mut w);
-    let dot = |a: [f64; D], b: [f64; D]| (0..D).map(|d| a[d] * b[d]).sum::<f64>();
+    mut f: impl FnMut([f64; D], [f64; D]),
+) {
+    let k = idx.len();
     if D == 2 {
-        return (1..loop_x.len())
-            .map(|i| {
-                let t: [f64; D] = std::array::from_fn(|d| loop_x[i][d] - loop_x[i - 1][d]);
-                let n: [f64; D] = std::array::from_fn(|d| if d == 0 { t[1] } else { -t[0] });
-                let mid: [f64; D] = std::array::from_fn(|d| 0.5 * (w[i][d] + w[i - 1][d]));
-                dot(mid, n)
-            })
-            .sum();
+        let normal = |s: usize| -> [f64; D] {
+            let t: [f64; D] = std::array::from_fn(|d| x[idx[s + 1]][d] - x[idx[s]][d]);
+            std::array::from_fn(|d| if d == 0 { t[1] } else { -t[0] })
+        };
+        for i in 0..k {
+            let w: [f64; D] = std::array::from_fn(|d| {
+                let before = if i > 0 { normal(i - 1)[d] } else { 0.0 };
+                let after = if i + 1 < k { normal(i)[d] } else { 0.0 };
+                0.5 * (before + after)
+            });
+            f(x[idx[i]], w);
+        }
+        return;
     }
-    let k = loop_x.len() as f64;
-    let mean = |v: &[[f64; D]]| -> [f64; D] {
-        std::array::from_fn(|d| v.iter().map(|p| p[d]).sum::<f64>() / k)
+    let c: [f64; D] = std::array::from_fn(|d| idx.iter().map(|&i| x[i][d]).sum::<f64>() / k as f64);
+    let area = |i: usize| -> [f64; D] {
+        let (p, q) = (x[idx[i]], x[idx[(i + 1) % k]]);
+        let a: [f64; D] = std::array::from_fn(|d| p[d] - c[d]);
+        let b: [f64; D] = std::array::from_fn(|d| q[d] - c[d]);
+        cross(a, b).map(|v| 0.5 * v)
     };
-    let (c, wc) = (mean(&loop_x), mean(&w));
-    (0..loop_x.len())
-        .map(|i| {
-            let j = (i + 1) % loop_x.len();
-            let a: [f64; D] = std::array::from_fn(|d| loop_x[i][d] - c[d]);
-            let b: [f64; D] = std::array::from_fn(|d| loop_x[j][d] - c[d]);
-            let area = cross(a, b).map(|v| 0.5 * v);
-            let wm: [f64; D] = std::array::from_fn(|d| (wc[d] + w[i][d] + w[j][d]) / 3.0);
-            dot(wm, area)
-        })
-        .sum()
+    let mut total = [0.0; D];
+    for i in 0..k {
+        let a = area(i);
+        for d in 0..D {
+            total[d] += a[d];
+        }
+    }
+    for i in 0..k {
+        let (before, here) = (area((i + k - 1) % k), area(i));
+        let w: [f64; D] =
+            std::array::from_fn(|d| (before[d] + here[d] + total[d] / k as f64) / 3.0);
+        f(x[idx[i]], w);
+    }
 }
 
 const BATCH: usize = 64;
