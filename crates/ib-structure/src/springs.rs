@@ -33,6 +33,10 @@ pub struct Link {
 ///   the linear law; `a > 0` sets how fast it stiffens (the tangent stiffness at strain `e` is
 ///   `k (1 + 2 a e^2) exp(a e^2)`). It needs `r > 0` at all times. The energy grows like
 ///   `exp(a e^2)`: it overflows to infinity (an honest answer, not a bug) once `a e^2 > ~709`.
+/// - `Cable`: `E = k/2 max(l - r, 0)^2`, tension `T = k max(l - r, 0)`: a fiber that resists
+///   stretching like the linear law and goes slack, without any force, when shorter than its
+///   rest length (collagen and chordae buckle instead of pushing). The energy is C1. A cable
+///   with `r = 0` is the zero-rest-length linear spring.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
@@ -45,6 +49,8 @@ pub enum SpringLaw {
         /// Stiffening exponent, finite and > 0.
         a: f64,
     },
+    /// `E = k/2 max(l - r, 0)^2`: tension only.
+    Cable,
 }
 
 /// How [`Springs::along_edges`] sets rest lengths.
@@ -202,6 +208,7 @@ impl Springs {
 fn link_energy(law: SpringLaw, l: f64, k: f64, r: f64) -> f64 {
     match law {
         SpringLaw::Linear => 0.5 * k * (l - r) * (l - r),
+        SpringLaw::Cable => 0.5 * k * (l - r).max(0.0).powi(2),
         SpringLaw::Exponential { a } => {
             let e = l / r - 1.0;
             // exp_m1 keeps full precision at small strain.
@@ -227,6 +234,21 @@ impl<const D: usize> ForceModel<D> for Springs {
         let sr = self.rest_scale.eval(t);
         // `coef` is T / l: the force on `a` is coef (X_b - X_a), the force on `b` its opposite.
         match self.law {
+            SpringLaw::Cable => {
+                for link in &self.links {
+                    let d = sub(&x[link.b], &x[link.a]);
+                    let k = link.stiffness * sk;
+                    let r = link.rest_length * sr;
+                    let l = norm(&d);
+                    let coef = if l > r && l > 0.0 {
+                        k * (l - r) / l
+                    } else {
+                        0.0
+                    };
+                    add_scaled(&mut f[link.a], coef, &d);
+                    add_scaled(&mut f[link.b], -coef, &d);
+                }
+            }
             SpringLaw::Linear => {
                 for link in &self.links {
                     let d = sub(&x[link.b], &x[link.a]);

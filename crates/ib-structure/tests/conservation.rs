@@ -64,7 +64,11 @@ macro_rules! conservation_tests {
                         }
                     })
                     .collect();
-                for law in [SpringLaw::Linear, SpringLaw::Exponential { a: 2.0 }] {
+                for law in [
+                    SpringLaw::Linear,
+                    SpringLaw::Exponential { a: 2.0 },
+                    SpringLaw::Cable,
+                ] {
                     let s = Springs::new(links.clone(), law)
                         .unwrap()
                         .with_stiffness_scale(TimeFunction::Sinusoid {
@@ -227,3 +231,38 @@ macro_rules! conservation_tests {
 
 conservation_tests!(d2, 2);
 conservation_tests!(d3, 3);
+
+/// A cable pulls like the linear law when stretched and is slack, with no force and no
+/// energy, when shorter than its rest length.
+#[test]
+fn cables_are_slack_in_compression() {
+    let link = Link {
+        a: 0,
+        b: 1,
+        stiffness: 3.0,
+        rest_length: 1.0,
+    };
+    let cable = Springs::new(vec![link], SpringLaw::Cable).unwrap();
+    let linear = Springs::new(vec![link], SpringLaw::Linear).unwrap();
+    for (len, slack) in [
+        (0.6, true),
+        (0.999, true),
+        (1.0, true),
+        (1.25, false),
+        (2.0, false),
+    ] {
+        let x = [[0.0, 0.0], [len, 0.0]];
+        let (mut fc, mut fl) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+        ForceModel::<2>::accumulate_force(&cable, &x, 0.0, &mut fc);
+        ForceModel::<2>::accumulate_force(&linear, &x, 0.0, &mut fl);
+        let ec = ForceModel::<2>::energy(&cable, &x, 0.0);
+        if slack {
+            assert_eq!(fc, [[0.0; 2]; 2], "length {len}");
+            assert_eq!(ec, 0.0);
+        } else {
+            assert_eq!(fc, fl, "length {len}");
+            assert_eq!(ec, ForceModel::<2>::energy(&linear, &x, 0.0));
+            assert!((fc[0][0] - 3.0 * (len - 1.0)).abs() < 1e-12);
+        }
+    }
+}

@@ -180,7 +180,11 @@ macro_rules! gradient_tests {
                 let mut rng = seeded(14 + D as u64);
                 let x = scattered::<D>(&mut rng, 12);
                 let links = random_links(&mut rng, &x, 30, false);
-                for law in [SpringLaw::Linear, SpringLaw::Exponential { a: 2.0 }] {
+                for law in [
+                    SpringLaw::Linear,
+                    SpringLaw::Exponential { a: 2.0 },
+                    SpringLaw::Cable,
+                ] {
                     let s = Springs::new(links.clone(), law)
                         .unwrap()
                         .with_stiffness_scale(activation())

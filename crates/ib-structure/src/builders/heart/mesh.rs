@@ -167,9 +167,12 @@ impl PartBuilder {
     /// `muscle = (stiffness scale, rest scale)`), one for every other link, and the tethers.
     /// Every link has its initial length as rest length; a link shared by several sheets is
     /// kept once, by the first sheet.
+    /// Assembles the part; `law` is the spring law of its passive links (sheets, radial links,
+    /// chordae), the muscle fibers being linear.
     pub fn finish(
         self,
         muscle: Option<(TimeFunction, TimeFunction)>,
+        law: SpringLaw,
     ) -> Result<HeartPart, HeartError> {
         let x = &self.points;
         let link = |a: usize, b: usize, k: f64| Link {
@@ -234,7 +237,7 @@ impl PartBuilder {
             models.push(Box::new(springs));
         }
         if !passive.is_empty() {
-            models.push(Box::new(Springs::new(passive, SpringLaw::Linear)?));
+            models.push(Box::new(Springs::new(passive, law)?));
         }
         if !self.tethers.is_empty() {
             let tethers = self

@@ -86,7 +86,10 @@
 //! - **Valves**: circumferential fibers (leaflet rows of constant depth; cusp rows from
 //!   commissure to commissure, about as long as the ring arc between them, so that the cusps
 //!   open without stretching; resampled at `0.7 s`) joined by zippers, whose links are the
-//!   radial fibers.
+//!   radial fibers. The valves' links and the chordae are **cables** by default
+//!   ([`SpringLaw::Cable`](crate::SpringLaw::Cable), `fiber_law`): they pull when stretched and
+//!   go slack when shorter than at rest, so that the leaflets, built open, can fold shut and
+//!   the cusps, built shut, can fold open, as real collagen does.
 //!   **Vessels**: circumferential fibers with (zigzag) axial links; flat caps of rings.
 //!
 //! **Activation.** The fibers of the ventricle and of the atrium carry the chamber's
@@ -216,6 +219,7 @@ pub use params::{
 };
 pub use types::{HeartPart, Joint, Landmarks, LeftHeart, PartId, Ring, Sheet};
 
+use crate::SpringLaw;
 use layout::Layout;
 use mesh::{PartBuilder, Stiffness};
 
@@ -363,12 +367,12 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         papillary_tips: mv.tips,
     };
     Ok(LeftHeart {
-        ventricle: lv.part.finish(Some(lv_act))?,
-        atrium: la.part.finish(Some(la_act))?,
-        mitral_valve: mv.part.finish(None)?,
-        aortic_valve: av.part.finish(None)?,
-        aorta: ao.finish(None)?,
-        pulmonary_veins: pv.finish(None)?,
+        ventricle: lv.part.finish(Some(lv_act), SpringLaw::Linear)?,
+        atrium: la.part.finish(Some(la_act), SpringLaw::Linear)?,
+        mitral_valve: mv.part.finish(None, p.mitral_valve.fiber_law)?,
+        aortic_valve: av.part.finish(None, p.aortic_valve.fiber_law)?,
+        aorta: ao.finish(None, SpringLaw::Linear)?,
+        pulmonary_veins: pv.finish(None, SpringLaw::Linear)?,
         ventricle_cavity: lv.cavity,
         atrium_cavity: la.cavity,
         landmarks,

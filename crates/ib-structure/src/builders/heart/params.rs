@@ -1,6 +1,6 @@
 //! Parameters of the left-heart builder, their defaults (adult human, CGS) and their checks.
 
-use crate::{StructureError, TimeFunction};
+use crate::{SpringLaw, StructureError, TimeFunction};
 
 /// Why [`left_heart`](super::left_heart) rejected its parameters or could not build the
 /// geometry. Every variant names the offending field, the value and what is allowed.
@@ -162,6 +162,9 @@ pub struct MitralValveParams {
     pub chordae_stiffness: f64,
     /// Stiffness of the tether holding each papillary tip at its (fixed) target, dyn/cm.
     pub papillary_stiffness: f64,
+    /// Law of the leaflets' links and the chordae: `Cable` (the default: slack when shorter
+    /// than at rest, so the open funnel can fold shut) or `Linear`.
+    pub fiber_law: SpringLaw,
 }
 
 /// The aortic valve: three cusps in the aortic ring, closed.
@@ -180,6 +183,9 @@ pub struct AorticValveParams {
     pub fiber_stiffness: f64,
     /// Radial membrane stiffness, dyn/cm.
     pub cross_stiffness: f64,
+    /// Law of the cusps' links: `Cable` (the default: slack when shorter than at rest) or
+    /// `Linear`.
+    pub fiber_law: SpringLaw,
 }
 
 /// A capped vessel (the ascending aorta).
@@ -331,6 +337,7 @@ impl Default for LeftHeartParams {
                 cross_stiffness: 5.0e5,
                 chordae_stiffness: 6.0e6,
                 papillary_stiffness: 1.0e7,
+                fiber_law: SpringLaw::Cable,
             },
             aortic_valve: AorticValveParams {
                 ring_radius: 1.0,
@@ -338,6 +345,7 @@ impl Default for LeftHeartParams {
                 coaptation_gap: 1.0,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
+                fiber_law: SpringLaw::Cable,
             },
             aorta: AortaParams {
                 length: 4.5,
