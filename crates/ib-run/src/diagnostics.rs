@@ -5,7 +5,9 @@ use crate::simulation::Simulation;
 const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// Column names for a simulation: `step,t,dt,kinetic_energy,elastic_energy,max_div,
-/// max_velocity,cfl`, then for each structure `NAME_area` (2D) or `NAME_volume` (3D) if it is
+/// max_velocity,cfl`, the fluid's momentum `momentum_x`, `momentum_y` (and `_z`) and the net
+/// Lagrangian force of the last step `net_force_x`, ... (see [`Simulation::net_lagrangian_force`]:
+/// on a periodic grid the momentum changes only by it and the body force), then for each structure `NAME_area` (2D) or `NAME_volume` (3D) if it is
 /// closed, and `NAME_extent_x`, `NAME_extent_y` (and `_z`); then the loads
 /// ([`crate::loads`]): `p_NAME` per gauge (pressure relative to the reference, the last one
 /// computed: `p^{n+1/2}` after step `n`), `q_NAME` per meter (flux of `u^n`), `vq_NAME` per
@@ -26,6 +28,9 @@ pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
+    for name in ["momentum", "net_force"] {
+        c.extend(AXES.iter().take(D).map(|a| format!("{name}_{a}")));
+    }
     for b in sim.bodies() {
         let name = b.structure.name();
         if b.structure.enclosed_measure(&b.x).is_some() {
@@ -63,6 +68,8 @@ pub fn row<const D: usize>(sim: &Simulation<D>) -> Vec<f64> {
         sim.fluid().u.max_abs(),
         sim.fluid().u.max_abs() * sim.dt() / grid.h(),
     ];
+    r.extend(ib_grid::ops::momentum(grid, &sim.fluid().u, rho));
+    r.extend(sim.net_lagrangian_force());
     for b in sim.bodies() {
         if let Some(m) = b.structure.enclosed_measure(&b.x) {
             r.push(m);

@@ -375,6 +375,20 @@ impl<const D: usize> Simulation<D> {
             .fold(0.0, |a, e| a + e)
     }
 
+    /// The sum over all points of the Lagrangian force spread in the last step (elastic,
+    /// tethers, gravity on the excess mass, penalty), per axis: the net force on the fluid
+    /// besides the body force. Internal elastic forces cancel in it, so with massless
+    /// structures it is the pull of the tethers.
+    pub fn net_lagrangian_force(&self) -> [f64; D] {
+        let mut total = [0.0; D];
+        for f in self.bodies.iter().flat_map(|b| &b.force) {
+            for d in 0..D {
+                total[d] += f[d];
+            }
+        }
+        total
+    }
+
     /// Advances one time step.
     pub fn step(&mut self) -> Result<StepInfo, StepError> {
         let _span = tracing::debug_span!("ib_step", step = self.step).entered();

@@ -1,4 +1,5 @@
-//! Discrete kinetic energy and the inner product of face velocity fields.
+//! The fluid's global integrals: discrete kinetic energy, momentum and the inner product of
+//! face velocity fields.
 
 use crate::field::{FaceField, FaceVector};
 use crate::grid::{Boundary, Grid, strides};
@@ -66,4 +67,25 @@ pub fn inner_product<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, v: &Face
 #[track_caller]
 pub fn kinetic_energy<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, rho: f64) -> f64 {
     0.5 * rho * inner_product(grid, u, u)
+}
+
+/// Momentum `rho sum_faces w u_d h^D` of a uniform-density fluid, per axis, with the face
+/// weights of [`inner_product`].
+///
+/// On a periodic grid the conservative and upwind advection forms and the projection leave it
+/// unchanged, so it changes only by the net force on the fluid: the sum of the Lagrangian forces
+/// (internal elastic forces cancel; tethers and gravity do not) and the body force.
+///
+/// # Panics
+/// If a component does not have the face shape of `grid`.
+#[track_caller]
+pub fn momentum<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, rho: f64) -> [f64; D] {
+    std::array::from_fn(|d| {
+        let a = u.component(d);
+        super::check_face(grid, a);
+        let x = a.as_slice();
+        let mut sum: f64 = x.iter().sum();
+        for_each_boundary_slab(grid, a, |r| sum -= 0.5 * x[r].iter().sum::<f64>());
+        rho * sum * grid.cell_volume()
+    })
 }

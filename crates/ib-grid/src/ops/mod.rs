@@ -67,7 +67,7 @@ pub mod vorticity;
 pub use advection::{AdvectionForm, advection};
 pub use average::face_to_cell;
 pub use diff::{divergence, divergence_rows, gradient};
-pub use energy::{inner_product, kinetic_energy};
+pub use energy::{inner_product, kinetic_energy, momentum};
 pub use laplacian::{laplacian_cell, laplacian_face, laplacian_face_rows, laplacian_vector};
 pub use vorticity::{vorticity, vorticity_components};
 
