@@ -6,7 +6,8 @@ mod heart_util;
 
 use heart_util::*;
 use ib_structure::builders::heart::{
-    LeftHeartParams, cavity_volume, cavity_volume_gradient, left_heart, truncated_spheroid_volume,
+    LeftHeartParams, PartId, cavity_volume, cavity_volume_gradient, left_heart,
+    truncated_spheroid_volume,
 };
 use ib_structure::{Topology, builders, closed_surface_volume};
 
@@ -240,10 +241,40 @@ fn the_heart_fits_in_the_box_and_the_landmarks_are_in_place() {
                 .fold(f64::NEG_INFINITY, f64::max)
         );
     }
-    // The papillary tips are tethered and every chorda runs from a free edge down to a tip.
+    // Every chorda runs from a free edge down to a tip; each tip hangs on 8 copies of
+    // endocardial points below the base, joined to the ventricle.
     let mv = &h.mitral_valve;
-    assert_eq!(mv.tethered, lm.papillary_tips.to_vec());
+    assert!(mv.tethered.is_empty());
     let xm = mv.structure.points();
+    let joint = h
+        .joints
+        .iter()
+        .find(|j| j.parts == [PartId::Ventricle, PartId::MitralValve])
+        .unwrap();
+    let base_z = lm.mitral_ring.center[2];
+    for &tip in &lm.papillary_tips {
+        let roots: Vec<usize> = mv
+            .radial_links
+            .iter()
+            .filter(|l| l[0] == tip)
+            .map(|l| l[1])
+            .collect();
+        assert_eq!(roots.len(), 8);
+        for r in roots {
+            let [v, _] = joint.pairs.iter().find(|pr| pr[1] == r).unwrap();
+            assert_eq!(h.ventricle.structure.points()[*v], xm[r]);
+            assert!(xm[r][2] < base_z - s);
+        }
+    }
+    // The vessels' caps are anchored: every tethered point is on a cap (the flat tops).
+    for part in [&h.aorta, &h.pulmonary_veins] {
+        let x = part.structure.points();
+        let top = x.iter().map(|a| a[2]).fold(f64::NEG_INFINITY, f64::max);
+        assert!(!part.tethered.is_empty());
+        for &i in &part.tethered {
+            assert!((x[i][2] - top).abs() < 1e-9);
+        }
+    }
     for &[f, tip] in &mv.chordae {
         assert!(lm.papillary_tips.contains(&tip));
         assert!(xm[f][2] > xm[tip][2] + s && xm[f][2] < lm.mitral_ring.center[2]);

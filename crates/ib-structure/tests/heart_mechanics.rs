@@ -54,11 +54,11 @@ fn forces_vanish_in_the_reference_state_and_are_internal() {
             .iter()
             .filter(|m| !m.is_internal())
             .count();
-        let expected = usize::from(part.id == PartId::MitralValve);
+        let expected = usize::from(matches!(part.id, PartId::Aorta | PartId::PulmonaryVeins));
         assert_eq!(
             external,
             expected,
-            "{}: only the papillary tethers are external",
+            "{}: only the vessel caps' anchors are external",
             part.id.name()
         );
     }

@@ -126,10 +126,11 @@ pub(crate) struct PartBuilder {
     pub id: PartId,
     pub points: Vec<[f64; 3]>,
     pub sheets: Vec<SheetBuilder>,
-    /// Radial links between layers: `(a, b, stiffness)`.
+    /// Radial links between layers (and the papillary muscles' links): `(a, b, stiffness)`.
     pub radial: Vec<(usize, usize, f64)>,
-    /// Chordae: `(a, b, stiffness)`.
-    pub chordae: Vec<(usize, usize, f64)>,
+    /// Chordae: `(a, b, stiffness, rest length)` (the one kind of link whose rest length is
+    /// not its initial length: they are slack while the valve is open).
+    pub chordae: Vec<(usize, usize, f64, f64)>,
     /// Tethered points and their stiffness (targets: the points' final positions, fixed).
     pub tethers: Vec<(usize, f64)>,
 }
@@ -165,8 +166,8 @@ impl PartBuilder {
 
     /// The finished part: one `Springs` for the muscle fibers (with the time functions
     /// `muscle = (stiffness scale, rest scale)`), one for every other link, and the tethers.
-    /// Every link has its initial length as rest length; a link shared by several sheets is
-    /// kept once, by the first sheet.
+    /// Every link but the chordae has its initial length as rest length; a link shared by
+    /// several sheets is kept once, by the first sheet.
     /// Assembles the part; `law` is the spring law of its passive links (sheets, radial links,
     /// chordae), the muscle fibers being linear.
     pub fn finish(
@@ -225,8 +226,16 @@ impl PartBuilder {
             all_triangles.extend_from_slice(&sb.triangles);
             sheets.push(sheet);
         }
-        for &(a, b, k) in self.radial.iter().chain(&self.chordae) {
+        for &(a, b, k) in &self.radial {
             passive.push(link(a, b, k));
+        }
+        for &(a, b, k, rest_length) in &self.chordae {
+            passive.push(Link {
+                a,
+                b,
+                stiffness: k,
+                rest_length,
+            });
         }
         let mut models: Vec<Box<dyn ForceModel<3>>> = Vec::new();
         if !active.is_empty() {
@@ -261,7 +270,7 @@ impl PartBuilder {
             structure,
             sheets,
             radial_links: self.radial.iter().map(|&(a, b, _)| [a, b]).collect(),
-            chordae: self.chordae.iter().map(|&(a, b, _)| [a, b]).collect(),
+            chordae: self.chordae.iter().map(|&(a, b, _, _)| [a, b]).collect(),
             tethered: self.tethers.iter().map(|&(i, _)| i).collect(),
         })
     }

@@ -1,5 +1,6 @@
 //! The mitral valve: two leaflets hanging from the mitral ring as an open funnel, chordae from
-//! their free edges to two papillary tips held by tethers.
+//! their free edges to two papillary tips, each carried on the ventricular wall by a papillary
+//! muscle: links from the tip to copies of its nearest endocardial points.
 
 use std::f64::consts::PI;
 
@@ -7,6 +8,7 @@ use super::layout::Layout;
 use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, resample, zip, zip_gap};
 use super::{LeftHeartParams, PartId};
+use crate::SpringLaw;
 use crate::vector::{norm, sub};
 
 /// The built mitral valve before the final translation.
@@ -17,7 +19,13 @@ pub(crate) struct MitralBuild {
     pub ring: Vec<usize>,
     /// The papillary tips.
     pub tips: [usize; 2],
+    /// The copies of ventricular wall points the papillary links end on:
+    /// `[index in the ventricle, index in the valve]`.
+    pub wall: Vec<[usize; 2]>,
 }
+
+/// How many endocardial points carry each papillary tip.
+const PAPILLARY_ROOTS: usize = 8;
 
 /// One leaflet over the ring points `top` (counterclockwise, from one commissure to the
 /// other), as rows of constant `eta` in `[0, 1]` across `xi` in `[0, 1]`:
@@ -85,8 +93,32 @@ fn leaflet(
     (sheet, prev)
 }
 
-/// Builds the mitral valve in local coordinates.
-pub(crate) fn mitral_valve(p: &LeftHeartParams, lay: &Layout) -> MitralBuild {
+/// Where the free-edge point `x` of an open leaflet is once the valve has closed: its column
+/// (the straight segment from the ring point at the same angle, of length `l`) swung about the
+/// ring inwards until the free edge is `depth` below the ring plane, at horizontal distance
+/// `sqrt(l^2 - depth^2)` from the ring (past the axis if that is longer than the radius).
+fn closed_free_edge(x: [f64; 3], center: [f64; 3], radius: f64, depth: f64) -> [f64; 3] {
+    let (dx, dy) = (x[0] - center[0], x[1] - center[1]);
+    let r = dx.hypot(dy);
+    let drop = center[2] - x[2];
+    let l = (radius - r).hypot(drop);
+    let reach = (l * l - depth * depth).max(0.0).sqrt();
+    let scale = (radius - reach) / r;
+    [
+        center[0] + scale * dx,
+        center[1] + scale * dy,
+        center[2] - depth,
+    ]
+}
+
+/// Builds the mitral valve in local coordinates. `wall` are the ventricle's points and
+/// `cavity` its cavity's triangles (whose vertices are the candidate papillary roots).
+pub(crate) fn mitral_valve(
+    p: &LeftHeartParams,
+    lay: &Layout,
+    wall: &[[f64; 3]],
+    cavity: &[[usize; 3]],
+) -> MitralBuild {
     let mv = &p.mitral_valve;
     let g = &lay.mitral;
     let mut pb = PartBuilder::new(PartId::MitralValve);
@@ -115,7 +147,8 @@ pub(crate) fn mitral_valve(p: &LeftHeartParams, lay: &Layout) -> MitralBuild {
     pb.sheets.push(sa);
     pb.sheets.push(sp);
 
-    // Chordae: every free-edge point to its nearer papillary tip.
+    // Chordae: every free-edge point to its nearer papillary tip, slack until the free edge
+    // reaches its closed position.
     let tips = [pb.push(lay.papillary[0]), pb.push(lay.papillary[1])];
     let free: Vec<usize> = free_a.iter().chain(&free_p).copied().collect();
     let k = mv.chordae_stiffness / free.len() as f64;
@@ -126,12 +159,67 @@ pub(crate) fn mitral_valve(p: &LeftHeartParams, lay: &Layout) -> MitralBuild {
         } else {
             tips[1]
         };
-        pb.chordae.push((f, tip, k));
+        let rest = if mv.fiber_law == SpringLaw::Cable {
+            let closed = closed_free_edge(pb.points[f], g.center, g.radius, mv.coaptation_depth);
+            norm(&sub(&closed, &pb.points[tip])).max(d(tip))
+        } else {
+            d(tip) // a spring that pushes must start at rest
+        };
+        pb.chordae.push((f, tip, k, rest));
     }
-    pb.tethers = tips.iter().map(|&t| (t, mv.papillary_stiffness)).collect();
+    // Papillary muscles: each tip linked to copies of its nearest endocardial points below
+    // the base (the cavity's vertices off the base plate), so the tips move with the wall.
+    let mut roots: Vec<usize> = cavity.iter().flatten().copied().collect();
+    roots.sort_unstable();
+    roots.dedup();
+    roots.retain(|&i| wall[i][2] < -lay.s);
+    let mut copies: Vec<[usize; 2]> = Vec::new();
+    for &tip in &tips {
+        let at = pb.points[tip];
+        let dist = |i: usize| norm(&sub(&wall[i], &at));
+        roots.sort_by(|&i, &j| dist(i).total_cmp(&dist(j)).then(i.cmp(&j)));
+        let k = mv.papillary_stiffness / PAPILLARY_ROOTS as f64;
+        for &w in &roots[..PAPILLARY_ROOTS.min(roots.len())] {
+            let copy = match copies.iter().find(|c| c[0] == w) {
+                Some(c) => c[1],
+                None => {
+                    let c = pb.push(wall[w]);
+                    copies.push([w, c]);
+                    c
+                }
+            };
+            pb.radial.push((tip, copy, k));
+        }
+    }
     MitralBuild {
         part: pb,
         ring,
         tips,
+        wall: copies,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::closed_free_edge;
+
+    #[test]
+    fn the_closed_free_edge_is_the_column_swung_about_the_ring() {
+        let (c, radius) = ([1.0, -2.0, 3.0], 1.3);
+        // A column from the ring point at angle a down to radius 1.1 at depth 2: length l.
+        let a: f64 = 0.7;
+        let x = [c[0] + 1.1 * a.cos(), c[1] + 1.1 * a.sin(), c[2] - 2.0];
+        let l = 0.2f64.hypot(2.0);
+        let ring = [c[0] + radius * a.cos(), c[1] + radius * a.sin(), c[2]];
+        let y = closed_free_edge(x, c, radius, 0.5);
+        let d: Vec<f64> = (0..3).map(|k| y[k] - ring[k]).collect();
+        assert!(((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - l).abs() < 1e-12);
+        assert!((y[2] - (c[2] - 0.5)).abs() < 1e-15);
+        // Past the axis, on the line through the ring point and the axis.
+        let past = (radius - (l * l - 0.25).sqrt()) / radius;
+        assert!(past < 0.0);
+        for k in 0..2 {
+            assert!((y[k] - c[k] - past * (ring[k] - c[k])).abs() < 1e-12);
+        }
     }
 }

@@ -43,14 +43,18 @@
 //!   `commissure_length + (length - commissure_length) sin(pi xi)` across each leaflet; slits
 //!   of `commissure_gap` spacings separate them at the commissures. Every free-edge point has a
 //!   chorda to the nearer of two papillary tips, under the commissures at depth
-//!   `papillary_depth`. The tips are points of the valve held by stiff [`Tethers`] to **fixed**
-//!   targets (their initial positions), not attached to the ventricular wall.
+//!   `papillary_depth`. Each tip is carried by the ventricular wall: a papillary muscle of
+//!   links from the tip to copies (joints) of its 8 nearest endocardial points, so the tips
+//!   follow the wall as it contracts and the chordae hold the leaflets under the ring.
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by
 //!   `belly_depth` ring radii.
 //! - **Aorta and pulmonary veins.** Vertical tubes (the aorta of the aortic ring's radius,
 //!   `count` veins on the roof) with flat caps: blind ends where the sink and the sources go.
+//!   The caps are held at their initial positions by [`Tethers`] (`anchor_stiffness`, the
+//!   great vessels fixed to the body): without them nothing holds the heart in place, and the
+//!   momentum the sources and jets give the blood carries it away.
 //!
 //! The built state is late diastole: mitral valve open, aortic valve closed, muscle relaxed.
 //! The long axis is vertical (apex down); rotate the points if another orientation is wanted.
@@ -177,8 +181,8 @@
 //! - Only the endocardium meets the base plate; the other layers end freely at the base
 //!   plane. The apical caps have circumferential fibers, not the apical vortex.
 //! - The atrial neck is a single layer; the roof and the base plate are passive.
-//! - The mitral leaflets are separated by slits at the commissures; the papillary tips are
-//!   fixed in space (tethers), not carried by the ventricular wall.
+//! - The mitral leaflets are separated by slits at the commissures; the papillary muscles
+//!   are passive links, not contracting with the wall.
 //!
 //! # Example
 //!
@@ -230,7 +234,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
     let s = lay.s;
     let mut lv = ventricle::ventricle(p, &lay)?;
     let mut la = atrium::atrium(p, &lay)?;
-    let mut mv = mitral::mitral_valve(p, &lay);
+    let mut mv = mitral::mitral_valve(p, &lay, &lv.part.points, &lv.cavity);
     let mut av = aortic::aortic_valve(p, &lay);
 
     let mut ao = PartBuilder::new(PartId::Aorta);
@@ -239,7 +243,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         fiber: p.aorta.fiber_stiffness,
         cross: p.aorta.cross_stiffness,
     };
-    let mut sink = vessels::capped_tube(
+    let (mut sink, cap) = vessels::capped_tube(
         &mut ao,
         &ao_ring,
         &lay.aortic,
@@ -248,6 +252,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         st,
         "aorta",
     );
+    vessels::anchor(&mut ao, &cap, p.aorta.anchor_stiffness);
 
     let mut pv = PartBuilder::new(PartId::PulmonaryVeins);
     let pvp = &p.pulmonary_veins;
@@ -259,15 +264,10 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
     let mut sources = Vec::new();
     for (i, g) in lay.veins.iter().enumerate() {
         let ring = pv.extend(g.points());
-        sources.push(vessels::capped_tube(
-            &mut pv,
-            &ring,
-            g,
-            pvp.length,
-            s,
-            st,
-            &format!("vein {i}"),
-        ));
+        let (inside, cap) =
+            vessels::capped_tube(&mut pv, &ring, g, pvp.length, s, st, &format!("vein {i}"));
+        vessels::anchor(&mut pv, &cap, pvp.anchor_stiffness);
+        sources.push(inside);
         vein_rings.push(ring);
     }
 
@@ -317,7 +317,10 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         },
         Joint {
             parts: [PartId::Ventricle, PartId::MitralValve],
-            pairs: pair(&lv.mitral, &mv.ring),
+            pairs: pair(&lv.mitral, &mv.ring)
+                .into_iter()
+                .chain(mv.wall.iter().copied())
+                .collect(),
         },
         Joint {
             parts: [PartId::Atrium, PartId::MitralValve],

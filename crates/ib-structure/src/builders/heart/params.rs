@@ -160,7 +160,14 @@ pub struct MitralValveParams {
     pub cross_stiffness: f64,
     /// Total stiffness of all chordae together, dyn/cm (shared equally among them).
     pub chordae_stiffness: f64,
-    /// Stiffness of the tether holding each papillary tip at its (fixed) target, dyn/cm.
+    /// Depth below the ring plane at which the chordae hold the closed valve's free edge, cm,
+    /// in `(0, commissure_length]`. Each chorda's rest length is its length when its leaflet
+    /// column, swung about the ring like a hinge, has its free edge at this depth (or the
+    /// initial length if that is longer): slack while the valve opens and closes, taut
+    /// against prolapse into the atrium.
+    pub coaptation_depth: f64,
+    /// Total stiffness of the links that carry each papillary tip on the ventricular wall
+    /// (the papillary muscle: links from the tip to its nearest endocardial points), dyn/cm.
     pub papillary_stiffness: f64,
     /// Law of the leaflets' links and the chordae: `Cable` (the default: slack when shorter
     /// than at rest, so the open funnel can fold shut) or `Linear`.
@@ -199,6 +206,9 @@ pub struct AortaParams {
     pub fiber_stiffness: f64,
     /// Axial membrane stiffness, dyn/cm.
     pub cross_stiffness: f64,
+    /// Total stiffness of the tethers holding the cap's points at their initial positions
+    /// (the great vessel fixed to the body), dyn/cm, >= 0 (0: a free cap).
+    pub anchor_stiffness: f64,
 }
 
 /// The pulmonary veins: vertical capped tubes on the atrial roof.
@@ -216,6 +226,9 @@ pub struct PulmonaryVeinParams {
     pub fiber_stiffness: f64,
     /// Axial membrane stiffness, dyn/cm.
     pub cross_stiffness: f64,
+    /// Total stiffness of the tethers holding each cap's points at their initial positions,
+    /// dyn/cm, >= 0 (0: free caps).
+    pub anchor_stiffness: f64,
 }
 
 /// Parameters of [`left_heart`](super::left_heart). CGS units (cm, g, s; stiffness in dyn/cm,
@@ -333,6 +346,7 @@ impl Default for LeftHeartParams {
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
                 chordae_stiffness: 6.0e6,
+                coaptation_depth: 0.5,
                 papillary_stiffness: 1.0e7,
                 fiber_law: SpringLaw::Cable,
             },
@@ -348,6 +362,7 @@ impl Default for LeftHeartParams {
                 length: 4.5,
                 fiber_stiffness: 1.0e6,
                 cross_stiffness: 5.0e5,
+                anchor_stiffness: 2.0e6,
             },
             pulmonary_veins: PulmonaryVeinParams {
                 count: 4,
@@ -355,6 +370,7 @@ impl Default for LeftHeartParams {
                 length: 1.5,
                 fiber_stiffness: 2.0e5,
                 cross_stiffness: 1.0e5,
+                anchor_stiffness: 1.0e6,
             },
             ventricle_activation: TimeFunction::Activation {
                 period: HEART_PERIOD,

@@ -60,8 +60,8 @@ pub struct Sheet {
 /// classification of its links.
 ///
 /// The structure's models are, in this order: the muscle fiber springs with the activation
-/// (ventricle and atrium only), the passive springs (every other link), the tethers (mitral
-/// valve only). Its topology is an open [`Surface`](crate::Topology::Surface) made of all the
+/// (ventricle and atrium only), the passive springs (every other link), the tethers (the
+/// anchored caps of the aorta and veins). Its topology is an open [`Surface`](crate::Topology::Surface) made of all the
 /// sheets' triangles.
 #[derive(Debug)]
 pub struct HeartPart {
@@ -71,11 +71,12 @@ pub struct HeartPart {
     pub structure: Structure<3>,
     /// The part's membranes.
     pub sheets: Vec<Sheet>,
-    /// Links tying neighbouring layers of a wall.
+    /// Links tying neighbouring layers of a wall; for the mitral valve, the papillary muscles'
+    /// links from each tip to its wall points.
     pub radial_links: Vec<[usize; 2]>,
     /// Chordae tendineae (mitral valve only): free-edge point to papillary tip.
     pub chordae: Vec<[usize; 2]>,
-    /// Points tethered to fixed targets (the papillary tips).
+    /// Points tethered to fixed targets (the caps of the aorta and veins).
     pub tethered: Vec<usize>,
 }
 

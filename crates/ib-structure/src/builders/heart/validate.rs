@@ -21,6 +21,10 @@ fn positive(field: &str, v: f64) -> Result<(), HeartError> {
     require(v.is_finite() && v > 0.0, field, v, "a finite number > 0")
 }
 
+fn non_negative(field: &str, v: f64) -> Result<(), HeartError> {
+    require(v.is_finite() && v >= 0.0, field, v, "a finite number >= 0")
+}
+
 fn within(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), HeartError> {
     require(
         v.is_finite() && v >= lo && v <= hi,
@@ -192,6 +196,15 @@ impl LeftHeartParams {
         positive("mitral_valve.fiber_stiffness", m.fiber_stiffness)?;
         positive("mitral_valve.cross_stiffness", m.cross_stiffness)?;
         positive("mitral_valve.chordae_stiffness", m.chordae_stiffness)?;
+        require(
+            m.coaptation_depth > 0.0 && m.coaptation_depth <= m.commissure_length,
+            "mitral_valve.coaptation_depth",
+            m.coaptation_depth,
+            &format!(
+                "a depth in (0, commissure_length = {}]",
+                m.commissure_length
+            ),
+        )?;
         positive("mitral_valve.papillary_stiffness", m.papillary_stiffness)?;
 
         let av = &self.aortic_valve;
@@ -209,6 +222,7 @@ impl LeftHeartParams {
         positive("aorta.length", self.aorta.length)?;
         positive("aorta.fiber_stiffness", self.aorta.fiber_stiffness)?;
         positive("aorta.cross_stiffness", self.aorta.cross_stiffness)?;
+        non_negative("aorta.anchor_stiffness", self.aorta.anchor_stiffness)?;
 
         let pv = &self.pulmonary_veins;
         require(
@@ -221,6 +235,7 @@ impl LeftHeartParams {
         positive("pulmonary_veins.length", pv.length)?;
         positive("pulmonary_veins.fiber_stiffness", pv.fiber_stiffness)?;
         positive("pulmonary_veins.cross_stiffness", pv.cross_stiffness)?;
+        non_negative("pulmonary_veins.anchor_stiffness", pv.anchor_stiffness)?;
 
         activation("ventricle_activation", &self.ventricle_activation)?;
         activation("atrium_activation", &self.atrium_activation)?;

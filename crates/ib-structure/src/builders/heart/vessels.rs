@@ -16,7 +16,8 @@ use super::rows::{ZIP_GAP, ZIP_ROW, strip, zip, zip_gap};
 use crate::vector::{norm, sub};
 
 /// Builds a capped tube over the ring copy `bottom` (points of `ring`, in order) and returns
-/// a point inside its blind end, half a radius below the cap on the axis.
+/// a point inside its blind end (half a radius below the cap on the axis) and the points of
+/// the cap (its rim, the tube's top row, included).
 pub(crate) fn capped_tube(
     pb: &mut PartBuilder,
     bottom: &[usize],
@@ -25,7 +26,7 @@ pub(crate) fn capped_tube(
     s: f64,
     st: Stiffness,
     name: &str,
-) -> [f64; 3] {
+) -> ([f64; 3], Vec<usize>) {
     let n = ring.count;
     let r = ring.radius;
     let chord = 2.0 * r * (PI / n as f64).sin();
@@ -70,6 +71,7 @@ pub(crate) fn capped_tube(
     radii.dedup_by(|b, a| (*a - *b).abs() < 1e-12);
     let mut cap = SheetBuilder::new(format!("{name} cap"), false, st);
     let mut prev = rows[rows_k].clone();
+    let mut cap_points = prev.clone();
     for &rj in &radii {
         let ring_j: Vec<usize> = if rj < 1e-12 {
             vec![pb.push([cx, cy, top_z])]
@@ -83,8 +85,18 @@ pub(crate) fn capped_tube(
             ids
         };
         cap.triangles.extend(zip(&prev, &ring_j, &pb.points, true));
+        cap_points.extend_from_slice(&ring_j);
         prev = ring_j;
     }
     pb.sheets.push(cap);
-    [cx, cy, top_z - 0.5 * r]
+    ([cx, cy, top_z - 0.5 * r], cap_points)
+}
+
+/// Tethers every point of `cap` to its initial position, sharing `total` stiffness (none if
+/// `total` is 0).
+pub(crate) fn anchor(pb: &mut PartBuilder, cap: &[usize], total: f64) {
+    if total > 0.0 {
+        let k = total / cap.len() as f64;
+        pb.tethers.extend(cap.iter().map(|&i| (i, k)));
+    }
 }
