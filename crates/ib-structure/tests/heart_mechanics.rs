@@ -54,11 +54,14 @@ fn forces_vanish_in_the_reference_state_and_are_internal() {
             .iter()
             .filter(|m| !m.is_internal())
             .count();
-        let expected = usize::from(matches!(part.id, PartId::Aorta | PartId::PulmonaryVeins));
+        let expected = usize::from(matches!(
+            part.id,
+            PartId::Aorta | PartId::PulmonaryVeins | PartId::Ventricle
+        ));
         assert_eq!(
             external,
             expected,
-            "{}: only the vessel caps' anchors are external",
+            "{}: only the anchors (vessel caps, pericardial support) are external",
             part.id.name()
         );
     }

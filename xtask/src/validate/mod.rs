@@ -26,9 +26,24 @@ struct Validation {
     name: &'static str,
     about: &'static str,
     run: fn(quick: bool, out: &std::path::Path) -> anyhow::Result<Vec<Metric>>,
-    /// Part of `--all` (and so of CI). A validation whose model is known not to pass yet is
-    /// left out and run by name; its module doc says why.
-    in_all: bool,
+    /// Which forms `--all` (and so CI, with `--quick`) runs. A form whose model is known not
+    /// to pass yet is left out and run by name; the validation's module doc says why.
+    in_all: InAll,
+}
+
+/// The forms of a validation that `--all` runs.
+#[derive(Clone, Copy, PartialEq)]
+enum InAll {
+    /// Quick and full.
+    Both,
+    /// Only the quick form; the full one is run by name.
+    QuickOnly,
+}
+
+impl InAll {
+    fn includes(self, quick: bool) -> bool {
+        quick || self == InAll::Both
+    }
 }
 
 const VALIDATIONS: &[Validation] = &[
@@ -36,67 +51,67 @@ const VALIDATIONS: &[Validation] = &[
         name: "taylor_green_2d",
         about: "2D Taylor–Green vortex: velocity error order over three grids",
         run: taylor_green::run_2d,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "taylor_green_3d",
         about: "3D exact Navier–Stokes solution: velocity error order over three grids",
         run: taylor_green::run_3d,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "membrane_2d",
         about: "ellipse relaxing to a circle: final radius, pressure jump, area drift",
         run: membrane::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "pressurized_circle_2d",
         about: "Laplace law: pressure jump K/R and L1 pressure error order",
         run: pressurized_circle::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "sphere_membrane_3d",
         about: "ellipsoidal membrane relaxing to a sphere: volume drift and final shape",
         run: sphere::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "poiseuille_2d",
         about: "plane Poiseuille flow between no-slip walls: steady profile to round-off",
         run: channels::run_poiseuille,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "channel_3d",
         about: "3D channel, parabolic inflow and outflow: steady profile and pressure",
         run: channels::run_channel_3d,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "falling_disk_2d",
         about: "heavy disk falling in a box: terminal velocity, spread vs penalty mass",
         run: falling_disk::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "filament",
         about: "flapping filament in a soap film: flapping needs mass, ~50 Hz, bistability",
         run: filament::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
     Validation {
         name: "heart",
         about: "Peskin's left heart: ejection fraction, valve regurgitation, volume bookkeeping, P-V loop",
         run: heart::run,
-        in_all: false,
+        in_all: InAll::QuickOnly,
     },
     Validation {
         name: "flag_uniform_flow",
         about: "flag in a uniform stream (Huang, Shin & Sung 2007): Strouhal number and amplitude",
         run: flag::run,
-        in_all: true,
+        in_all: InAll::Both,
     },
 ];
 
@@ -112,10 +127,9 @@ pub fn root() -> PathBuf {
 pub fn main(names: &[String], all: bool, quick: bool, list: bool) -> ExitCode {
     if list || (names.is_empty() && !all) {
         for v in VALIDATIONS {
-            let note = if v.in_all {
-                ""
-            } else {
-                " (not in --all: run by name)"
+            let note = match v.in_all {
+                InAll::Both => "",
+                InAll::QuickOnly => " (full form not in --all: run by name)",
             };
             println!("{:<24} {}{note}", v.name, v.about);
         }
@@ -128,7 +142,7 @@ pub fn main(names: &[String], all: bool, quick: bool, list: bool) -> ExitCode {
     }
     let mut chosen = Vec::new();
     if all {
-        chosen.extend(VALIDATIONS.iter().filter(|v| v.in_all));
+        chosen.extend(VALIDATIONS.iter().filter(|v| v.in_all.includes(quick)));
     }
     for n in names {
         match VALIDATIONS.iter().find(|v| v.name == n) {

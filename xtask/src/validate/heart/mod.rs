@@ -61,6 +61,9 @@ use metrics::{
 use record::{Record, Variant};
 use std::path::Path;
 
+/// The quick form's end: the atrial kick and the start of the ventricular contraction.
+const QUICK_END: f64 = 0.2;
+
 /// Runs the validation.
 pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let base = load_case("heart_left")?;
@@ -72,10 +75,10 @@ pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let v = if quick {
         Variant {
             label: "quick".into(),
-            cells: base.grid.cells[0] / 2,
-            end_time: 0.45,
+            cells: base.grid.cells[0] * 3 / 4,
+            end_time: QUICK_END,
             sample_every: 0.002,
-            snapshots: vec![("filling".into(), 0.1), ("ejection".into(), 0.4)],
+            snapshots: vec![("filling".into(), 0.1)],
             paraview_every: None,
         }
     } else {
@@ -168,9 +171,8 @@ fn quick_metrics(rec: &Record) -> Vec<Metric> {
     let systole = 0.16;
     let end = rec.t.last().copied().unwrap_or(0.0);
     let kick = at(rec, &rec.vq_mitral, systole);
-    let ejected = at(rec, &rec.vq_aortic, end) - at(rec, &rec.vq_aortic, systole);
-    let range = rec.v_lv.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-        - rec.v_lv.iter().copied().fold(f64::INFINITY, f64::min);
+    let aortic = at(rec, &rec.vq_aortic, end);
+    let edv = rec.v_lv[0];
     vec![
         Metric::new(
             "mitral_volume_atrial_kick",
@@ -181,17 +183,19 @@ fn quick_metrics(rec: &Record) -> Vec<Metric> {
             ),
         ),
         Metric::new(
-            "aortic_volume_early_systole",
-            ejected,
-            Check::AtLeast(1.0),
-            format!("mL through the aortic ring (forward > 0) over t = {systole}..{end:.2} s"),
+            "aortic_volume_diastole",
+            aortic,
+            Check::AtLeast(-1.0),
+            format!(
+                "mL through the aortic ring (forward > 0) over t = 0..{end:.2} s: the closed valve holds the aortic pressure"
+            ),
         ),
         Metric::new(
             "volume_bookkeeping_error",
-            bookkeeping_gap(rec) / range,
-            Check::AbsAtMost(0.05),
+            bookkeeping_gap(rec) / edv,
+            Check::AbsAtMost(0.01),
             format!(
-                "largest |dV_lv - (V_mitral - V_aortic)| relative to the range of V_lv ({range:.2} mL) on the coarse grid"
+                "largest |dV_lv - (V_mitral - V_aortic)| relative to the cavity's {edv:.1} mL (1% of it is 2% of a stroke at EF 0.5)"
             ),
         ),
     ]

@@ -128,8 +128,8 @@ pub(crate) struct PartBuilder {
     pub sheets: Vec<SheetBuilder>,
     /// Radial links between layers (and the papillary muscles' links): `(a, b, stiffness)`.
     pub radial: Vec<(usize, usize, f64)>,
-    /// Chordae: `(a, b, stiffness, rest length)` (the one kind of link whose rest length is
-    /// not its initial length: they are slack while the valve is open).
+    /// Chordae: `(a, b, stiffness, slack)`: the one kind of link whose rest length is its
+    /// initial length plus `slack >= 0` (they are slack while the valve is open).
     pub chordae: Vec<(usize, usize, f64, f64)>,
     /// Tethered points and their stiffness (targets: the points' final positions, fixed).
     pub tethers: Vec<(usize, f64)>,
@@ -156,6 +156,15 @@ impl PartBuilder {
         ps.into_iter().map(|p| self.push(p)).collect()
     }
 
+    /// Tethers every one of `points` to its initial position, sharing `total` stiffness
+    /// (none if `total` is 0).
+    pub fn anchor(&mut self, points: &[usize], total: f64) {
+        if total > 0.0 {
+            let k = total / points.len() as f64;
+            self.tethers.extend(points.iter().map(|&i| (i, k)));
+        }
+    }
+
     pub fn translate(&mut self, shift: [f64; 3]) {
         for p in &mut self.points {
             for d in 0..3 {
@@ -166,7 +175,8 @@ impl PartBuilder {
 
     /// The finished part: one `Springs` for the muscle fibers (with the time functions
     /// `muscle = (stiffness scale, rest scale)`), one for every other link, and the tethers.
-    /// Every link but the chordae has its initial length as rest length; a link shared by
+    /// Every link but the chordae has its initial length (after the part's final translation)
+    /// as rest length; a link shared by
     /// several sheets is kept once, by the first sheet.
     /// Assembles the part; `law` is the spring law of its passive links (sheets, radial links,
     /// chordae), the muscle fibers being linear.
@@ -229,13 +239,10 @@ impl PartBuilder {
         for &(a, b, k) in &self.radial {
             passive.push(link(a, b, k));
         }
-        for &(a, b, k, rest_length) in &self.chordae {
-            passive.push(Link {
-                a,
-                b,
-                stiffness: k,
-                rest_length,
-            });
+        for &(a, b, k, slack) in &self.chordae {
+            let mut l = link(a, b, k);
+            l.rest_length += slack;
+            passive.push(l);
         }
         let mut models: Vec<Box<dyn ForceModel<3>>> = Vec::new();
         if !active.is_empty() {

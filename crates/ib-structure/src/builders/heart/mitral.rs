@@ -159,13 +159,13 @@ pub(crate) fn mitral_valve(
         } else {
             tips[1]
         };
-        let rest = if mv.fiber_law == SpringLaw::Cable {
+        let slack = if mv.fiber_law == SpringLaw::Cable {
             let closed = closed_free_edge(pb.points[f], g.center, g.radius, mv.coaptation_depth);
-            norm(&sub(&closed, &pb.points[tip])).max(d(tip))
+            (norm(&sub(&closed, &pb.points[tip])) - d(tip)).max(0.0)
         } else {
-            d(tip) // a spring that pushes must start at rest
+            0.0 // a spring that pushes must start at rest
         };
-        pb.chordae.push((f, tip, k, rest));
+        pb.chordae.push((f, tip, k, slack));
     }
     // Papillary muscles: each tip linked to copies of its nearest endocardial points below
     // the base (the cavity's vertices off the base plate), so the tips move with the wall.

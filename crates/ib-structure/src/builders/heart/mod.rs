@@ -32,7 +32,10 @@
 //!   mitral ring (towards `-x`) and the aortic ring (towards `+x`), each `ring_margin` from the
 //!   rim. The other layers end freely at the base plane. Radial links tie every point of a
 //!   layer to the nearest point of the next. Near the apex (`rho < apex_cap_fraction a`) each
-//!   layer is closed by a cap of circumferential rings.
+//!   layer is closed by a cap of circumferential rings. Every epicardial point is tethered
+//!   where it starts (`support_stiffness` in all: the pericardium and the surrounding tissue),
+//!   softly enough that the systolic wall motion feels well under 1 mmHg of it, but the
+//!   ventricle no longer swings on its vessels under the thrust of the atrial jet.
 //! - **Left atrium.** A neck rises `neck_height` from the mitral ring (a C1 cubic blend of
 //!   centre and radius) into a spherical body, truncated by a flat roof that carries the
 //!   pulmonary veins. The body's outer layer is the concentric sphere `wall_thickness` further
@@ -45,7 +48,10 @@
 //!   chorda to the nearer of two papillary tips, under the commissures at depth
 //!   `papillary_depth`. Each tip is carried by the ventricular wall: a papillary muscle of
 //!   links from the tip to copies (joints) of its 8 nearest endocardial points, so the tips
-//!   follow the wall as it contracts and the chordae hold the leaflets under the ring.
+//!   follow the wall as it contracts. The chordae (cables) are slack while the valve is open:
+//!   each one's rest length is its length once its leaflet column, swung about the ring like a
+//!   hinge, has its free edge `coaptation_depth` below the ring plane, so they hold the closed
+//!   leaflets there, against prolapse into the atrium.
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by
@@ -117,7 +123,7 @@
 //! | LV wall, layers, helix | 0.9 cm, 3, +60 / 0 / -60 deg | wall 0.6–1.1 cm; Streeter's transmural +60 to -60 |
 //! | mitral, aortic ring radius | 1.3, 1.0 cm | annulus diameters 2.6–3.5 and 2.0–2.5 cm |
 //! | atrium body, roof, wall | radius 2.1, 1.75, 0.25 cm | cavity 34.5 mL (normal maximum ~40–60, kept small for the point count); wall 2–3 mm |
-//! | leaflets (anterior, posterior) | 2.0, 1.3 cm, anterior 120 deg of the ring | anterior ~2.3, posterior ~1.3 cm; anterior third of the annulus |
+//! | leaflets (anterior, posterior) | 2.0, 1.6 cm, anterior 120 deg of the ring | anterior ~2.3, posterior ~1.3 cm; anterior third of the annulus |
 //! | aorta, veins | 4.5 cm; 4 × radius 0.55, 1.5 cm | ascending aorta ~5 cm; vein ostia 1.0–1.5 cm |
 //!
 //! Stiffnesses are membrane stiffnesses `K` (dyn/cm) of one layer; they will be tuned:
@@ -140,8 +146,11 @@
 //!   `E t ~ 2e6–1e7` dyn/cm (E of MPa, 1 mm thick); 120 mmHg on a cusp of curvature radius
 //!   ~1 cm (`1.6e5` dyn/cm of tension) stretches them ~8%. Chordae `6e6` dyn/cm in total, so
 //!   that the load on the closed mitral valve (`1.6e5 * 5.3 = 8.5e5` dyn) stretches them
-//!   ~1.4 mm; papillary tethers `1e7` dyn/cm each (a displacement well below a spacing).
+//!   ~1.4 mm; papillary muscles `1e7` dyn/cm each (a displacement well below a spacing).
 //! - **Base plate** `1e6`, **annuli** `2e6`: the fibrous skeleton is much stiffer than muscle.
+//! - **Anchors**: aorta cap `2e6`, vein caps `1e6` in all; pericardial support `2e5` (an
+//!   inflow jet's thrust `rho Q v ~ 1e4` dyn moves the ventricle by ~0.05 cm; 0.5 cm of
+//!   systolic wall motion over ~200 cm^2 of epicardium costs ~0.4 mmHg).
 //! - **Aorta** `1e6` / `5e5` (E ~0.5 MPa, 2 mm: ~13% hoop strain at 100 mmHg), **veins**
 //!   `2e5` / `1e5` (4% at 10 mmHg), **roof** `2e5`.
 //!
@@ -162,11 +171,11 @@
 //! |---|---|
 //! | left ventricle (3 layers, caps, base plate) | 37 662 |
 //! | left atrium | 8 829 |
-//! | mitral valve | 1 912 |
+//! | mitral valve | 2 095 |
 //! | aortic valve | 1 683 |
 //! | aorta | 2 637 |
 //! | pulmonary veins | 2 184 |
-//! | **total** | **54 907** |
+//! | **total** | **55 090** |
 //!
 //! The bounding box is 8.1 x 7.2 x 12.3 cm (at least 1.8 cm from the faces of a 16 cm cube).
 //! The polyhedral cavity is inscribed in the exact truncated spheroid: relative volume error
@@ -195,7 +204,8 @@
 //! let v = cavity_volume(heart.ventricle.structure.points(), &heart.ventricle_cavity);
 //! let exact = p.ventricle_cavity_volume();
 //! assert!(v < exact && v > 0.95 * exact);
-//! assert!(heart.ventricle.structure.is_internal());
+//! assert!(heart.mitral_valve.structure.is_internal()); // carried by the wall
+//! assert!(!heart.ventricle.structure.is_internal()); // the pericardial support
 //! ```
 //!
 //! [`Structure<3>`]: crate::Structure
@@ -252,7 +262,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         st,
         "aorta",
     );
-    vessels::anchor(&mut ao, &cap, p.aorta.anchor_stiffness);
+    ao.anchor(&cap, p.aorta.anchor_stiffness);
 
     let mut pv = PartBuilder::new(PartId::PulmonaryVeins);
     let pvp = &p.pulmonary_veins;
@@ -266,7 +276,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         let ring = pv.extend(g.points());
         let (inside, cap) =
             vessels::capped_tube(&mut pv, &ring, g, pvp.length, s, st, &format!("vein {i}"));
-        vessels::anchor(&mut pv, &cap, pvp.anchor_stiffness);
+        pv.anchor(&cap, pvp.anchor_stiffness);
         sources.push(inside);
         vein_rings.push(ring);
     }

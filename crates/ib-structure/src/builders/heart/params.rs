@@ -103,6 +103,11 @@ pub struct VentricleParams {
     pub base_stiffness: f64,
     /// Fiber stiffness of the mitral and aortic annuli (the ring loops in the base), dyn/cm.
     pub annulus_stiffness: f64,
+    /// Total stiffness of the tethers holding every epicardial point at its initial position
+    /// (the pericardium and the tissue around the heart), dyn/cm, >= 0 (0: a free ventricle).
+    /// Soft: it keeps the ventricle from swinging on its vessels under the inflow jet's thrust
+    /// (~1e4 dyn) while resisting the wall's systolic motion by well under 1 mmHg.
+    pub support_stiffness: f64,
 }
 
 /// The left atrium: a sphere, truncated by a flat roof, on a neck that rises from the mitral
@@ -322,6 +327,7 @@ impl Default for LeftHeartParams {
                 muscle: ventricle_muscle,
                 base_stiffness: 1.0e6,
                 annulus_stiffness: 2.0e6,
+                support_stiffness: 2.0e5,
             },
             atrium: AtriumParams {
                 radius: 2.1,
@@ -337,16 +343,16 @@ impl Default for LeftHeartParams {
                 ring_radius: 1.3,
                 anterior_span: 120.0,
                 anterior_length: 2.0,
-                posterior_length: 1.3,
+                posterior_length: 1.6,
                 commissure_length: 0.6,
-                free_edge_fraction: 0.85,
+                free_edge_fraction: 0.75,
                 commissure_gap: 1.0,
                 papillary_depth: 3.3,
                 papillary_offset: 0.9,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
                 chordae_stiffness: 6.0e6,
-                coaptation_depth: 0.5,
+                coaptation_depth: 0.6,
                 papillary_stiffness: 1.0e7,
                 fiber_law: SpringLaw::Cable,
             },

@@ -136,6 +136,7 @@ impl LeftHeartParams {
         muscle("ventricle.muscle", &v.muscle)?;
         positive("ventricle.base_stiffness", v.base_stiffness)?;
         positive("ventricle.annulus_stiffness", v.annulus_stiffness)?;
+        non_negative("ventricle.support_stiffness", v.support_stiffness)?;
 
         let a = &self.atrium;
         positive("atrium.radius", a.radius)?;

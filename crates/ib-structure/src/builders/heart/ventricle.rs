@@ -234,6 +234,18 @@ pub(crate) fn ventricle(p: &LeftHeartParams, lay: &Layout) -> Result<VentricleBu
                 .push((a, b, v.muscle.radial_modulus * area[&a] / l));
         }
     }
+    // The pericardial support: every epicardial point tethered where it starts.
+    let [h, c] = layer_sheets[n - 1];
+    let mut epi: Vec<usize> = pb.sheets[h]
+        .triangles
+        .iter()
+        .chain(&pb.sheets[c].triangles)
+        .flatten()
+        .copied()
+        .collect();
+    epi.sort_unstable();
+    epi.dedup();
+    pb.anchor(&epi, v.support_stiffness);
     Ok(VentricleBuild {
         part: pb,
         cavity,

@@ -91,12 +91,3 @@ pub(crate) fn capped_tube(
     pb.sheets.push(cap);
     ([cx, cy, top_z - 0.5 * r], cap_points)
 }
-
-/// Tethers every point of `cap` to its initial position, sharing `total` stiffness (none if
-/// `total` is 0).
-pub(crate) fn anchor(pb: &mut PartBuilder, cap: &[usize], total: f64) {
-    if total > 0.0 {
-        let k = total / cap.len() as f64;
-        pb.tethers.extend(cap.iter().map(|&i| (i, k)));
-    }
-}
