@@ -207,7 +207,7 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
     let vector = |v: &[f64]| if v.is_empty() { [0.0; D] } else { arr(v) };
     let body_force = vector(&case.body_force);
     let gravity = vector(&case.gravity);
-    Ok(Simulation::new(Setup {
+    let mut sim = Simulation::new(Setup {
         grid,
         kernel: case.kernel,
         plan,
@@ -223,7 +223,9 @@ pub fn build<const D: usize>(case: &Case) -> Result<Simulation<D>, BuildError> {
         gravity,
         inflow,
         dt: case.time.dt.get(),
-    }))
+    });
+    sim.set_case_hash(crate::checkpoint::case_hash(case));
+    Ok(sim)
 }
 
 /// The prescribed velocity of one inflow side: uniform, or a parabola that vanishes at the

@@ -1,4 +1,5 @@
-//! Running a case to its end: the time loop, outputs at each interval, and the run summary.
+//! Running a case to its end: the time loop, outputs at each interval, checkpoints, the
+//! run summary, and continuing a run from its checkpoint.
 //!
 //! Output directory layout:
 //!
@@ -9,13 +10,24 @@
 //! DIR/fluid_000100.vti       pressure, velocity (at cell centres), vorticity
 //! DIR/NAME.pvd, NAME_000100.vtp   points and links of structure NAME
 //! DIR/tracers.pvd, tracers_000100.vtp
+//! DIR/checkpoint.ibck        the last checkpoint (see `crate::checkpoint`)
 //! ```
 //!
 //! Every file is written atomically. A step that fails (a non-finite value, a solver error)
 //! stops the run with the error; what was written before it stays as it was.
+//!
+//! With [`RunOptions::checkpoint_every`] the driver writes `DIR/checkpoint.ibck` after every
+//! `N`-th step (after that step's outputs) and after the last one. [`RunOptions::stop`] is
+//! checked between steps: once it is non-zero (a signal handler sets it) the driver finishes
+//! nothing more than the step and writes already done, writes a checkpoint and returns
+//! [`RunError::Interrupted`]. [`resume_case`] continues from `DIR/checkpoint.ibck`: the
+//! diagnostics table is rewritten with the rows the checkpoint holds, each `.pvd` index keeps
+//! its entries up to the checkpoint's time, and the time loop goes on from the checkpoint's
+//! step, so the outputs and the final state are those of an uninterrupted run, bit for bit.
 
 use crate::build::{BuildError, build};
 use crate::case::Case;
+use crate::checkpoint::{CHECKPOINT_FILE, Checkpoint, CheckpointError};
 use crate::diagnostics;
 use crate::output::{
     CellDataRef, DiagnosticsCsv, PvdCollection, write_atomic, write_image_data, write_poly_data,
@@ -24,15 +36,45 @@ use crate::plan::Plan;
 use crate::simulation::{Simulation, StepError};
 use ib_grid::{CellField, Grid};
 use ib_structure::Topology;
+use std::num::NonZeroUsize;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 use thiserror::Error;
+
+mod restart;
+
+use restart::{restore, write_checkpoint};
 
 /// Options of a run that are not part of the case.
 #[derive(Clone, Debug)]
 pub struct RunOptions {
     /// Output directory (created if missing).
     pub out_dir: PathBuf,
+    /// Write `DIR/checkpoint.ibck` after every `N`-th step and after the last one. On
+    /// [`resume_case`], `None` keeps the interval of the run that wrote the checkpoint.
+    pub checkpoint_every: Option<NonZeroUsize>,
+    /// Stop between steps once this is non-zero (a signal handler stores the signal number):
+    /// write a checkpoint and return [`RunError::Interrupted`] with the value.
+    pub stop: Option<Arc<AtomicUsize>>,
+}
+
+impl RunOptions {
+    /// Outputs in `out_dir`, no periodic checkpoints, no stop flag.
+    pub fn new(out_dir: impl Into<PathBuf>) -> Self {
+        Self {
+            out_dir: out_dir.into(),
+            checkpoint_every: None,
+            stop: None,
+        }
+    }
+
+    /// The stop request, if one is pending.
+    fn stop_requested(&self) -> Option<usize> {
+        let v = self.stop.as_ref()?.load(Ordering::SeqCst);
+        (v != 0).then_some(v)
+    }
 }
 
 /// Hooks for progress reporting; every method has an empty default.
@@ -50,8 +92,10 @@ impl Observer for Silent {}
 /// What a finished run reports.
 #[derive(Clone, Debug)]
 pub struct RunSummary {
-    /// Steps taken.
+    /// Steps taken (in all, counting those before a restart).
     pub steps: usize,
+    /// The step the run started from (0, or the checkpoint's step on a resume).
+    pub first_step: usize,
     /// Final time.
     pub t: f64,
     /// Wall time of the time loop, seconds.
@@ -90,10 +134,39 @@ pub enum RunError {
         /// The error.
         source: std::io::Error,
     },
+    /// A checkpoint could not be read or does not fit the case.
+    #[error("checkpoint {path}: {source}")]
+    Checkpoint {
+        /// The checkpoint file.
+        path: PathBuf,
+        /// Why.
+        source: CheckpointError,
+    },
+    /// The run was asked to stop ([`RunOptions::stop`]) and left a checkpoint.
+    #[error(
+        "interrupted (signal {signal}) after step {step} (t = {t:.6e}): checkpoint written to {checkpoint}"
+    )]
+    Interrupted {
+        /// The value of the stop flag (the signal number).
+        signal: usize,
+        /// The last step completed.
+        step: usize,
+        /// Its time.
+        t: f64,
+        /// The checkpoint file.
+        checkpoint: PathBuf,
+    },
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
     move |source| RunError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+fn checkpoint_err(path: &Path) -> impl FnOnce(CheckpointError) -> RunError + '_ {
+    move |source| RunError::Checkpoint {
         path: path.to_path_buf(),
         source,
     }
@@ -112,6 +185,31 @@ pub fn run_case(
     }
 }
 
+/// Continues the run of `case` in `opts.out_dir` from its checkpoint `DIR/checkpoint.ibck`
+/// to the end of the case.
+///
+/// # Errors
+/// [`RunError::Checkpoint`] if the checkpoint is missing, damaged, of another format version,
+/// or of another case (or dimension); then nothing in the directory is changed. Otherwise as
+/// [`run_case`].
+pub fn resume_case(
+    case: &Case,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+) -> Result<RunSummary, RunError> {
+    let path = opts.out_dir.join(CHECKPOINT_FILE);
+    let checkpoint = Checkpoint::read(&path).map_err(checkpoint_err(&path))?;
+    // Refuse a checkpoint of another case before the (possibly long) build.
+    checkpoint
+        .check_identity(case.dimension(), crate::checkpoint::case_hash(case))
+        .map_err(checkpoint_err(&path))?;
+    match case.dimension() {
+        2 => drive(build::<2>(case)?, opts, obs, |_| {}, Some(checkpoint)),
+        3 => drive(build::<3>(case)?, opts, obs, |_| {}, Some(checkpoint)),
+        d => unreachable!("dimension {d} is refused when the case is loaded"),
+    }
+}
+
 /// Runs a built simulation to the end of its plan.
 pub fn run_built<const D: usize>(
     sim: Simulation<D>,
@@ -124,24 +222,89 @@ pub fn run_built<const D: usize>(
 /// [`run_built`], calling `each` with the simulation after every step (before that step's
 /// output is written): for measurements a validation takes during the run.
 pub fn run_built_with<const D: usize>(
+    sim: Simulation<D>,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+    each: impl FnMut(&Simulation<D>),
+) -> Result<RunSummary, RunError> {
+    drive(sim, opts, obs, each, None)
+}
+
+/// [`run_built_with`] for a simulation freshly built from the case of the checkpoint in
+/// `opts.out_dir`: restores the checkpoint into `sim` and continues (see [`resume_case`]).
+///
+/// # Errors
+/// As [`resume_case`].
+pub fn resume_built_with<const D: usize>(
+    sim: Simulation<D>,
+    opts: &RunOptions,
+    obs: &mut dyn Observer,
+    each: impl FnMut(&Simulation<D>),
+) -> Result<RunSummary, RunError> {
+    let path = opts.out_dir.join(CHECKPOINT_FILE);
+    let checkpoint = Checkpoint::read(&path).map_err(checkpoint_err(&path))?;
+    drive(sim, opts, obs, each, Some(checkpoint))
+}
+
+/// The time loop, from step 0 or from `resume`.
+fn drive<const D: usize>(
     mut sim: Simulation<D>,
     opts: &RunOptions,
     obs: &mut dyn Observer,
     mut each: impl FnMut(&Simulation<D>),
+    resume: Option<Checkpoint>,
 ) -> Result<RunSummary, RunError> {
     let dir = &opts.out_dir;
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    let ckpt_path = dir.join(CHECKPOINT_FILE);
     let plan = sim.plan().clone();
+    let resume_from = resume.is_some();
+    let (mut out, every) = match resume {
+        None => {
+            // A fresh run overwrites the outputs, so an older checkpoint no longer fits them.
+            match std::fs::remove_file(&ckpt_path) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(io_err(&ckpt_path)(e));
+                }
+                _ => {}
+            }
+            let mut out = Outputs::new(&sim, dir, plan.vtk);
+            out.write(&sim, true)?;
+            (out, opts.checkpoint_every)
+        }
+        Some(c) => {
+            let restored = restore(&mut sim, &c).map_err(checkpoint_err(&ckpt_path))?;
+            let out = Outputs::resume(&sim, dir, plan.vtk, &restored.rows)?;
+            (out, opts.checkpoint_every.or(restored.every))
+        }
+    };
     tracing::info!("{plan}");
     obs.started(&plan);
     let plan_path = dir.join("plan.txt");
     write_atomic(&plan_path, format!("{plan}\n").as_bytes()).map_err(io_err(&plan_path))?;
-    let mut out = Outputs::new(&sim, dir, plan.vtk);
-    out.write(&sim, true)?;
+    let first_step = sim.step_index();
+    // The checkpoint on disk is of this step when resuming.
+    let mut checkpointed = resume_from.then_some(first_step);
     let vtk_due = |k: usize| k % plan.vtk_interval == 0 || k == plan.steps;
     let row_due = |k: usize| k % plan.output_interval == 0 || vtk_due(k);
     let start = Instant::now();
-    for _ in 0..plan.steps {
+    loop {
+        // Checked after the last step too: a stop request always leaves a checkpoint.
+        if let Some(signal) = opts.stop_requested() {
+            let step = sim.step_index();
+            if checkpointed != Some(step) {
+                write_checkpoint(&sim, &out.csv, every, &ckpt_path)?;
+            }
+            return Err(RunError::Interrupted {
+                signal,
+                step,
+                t: sim.time(),
+                checkpoint: ckpt_path,
+            });
+        }
+        if sim.step_index() >= plan.steps {
+            break;
+        }
         let t = sim.time();
         let next = sim.step_index() + 1;
         sim.set_pressure_output(row_due(next));
@@ -159,6 +322,10 @@ pub fn run_built_with<const D: usize>(
         if row_due(k) {
             out.write(&sim, vtk_due(k))?;
         }
+        if every.is_some_and(|n| k % n.get() == 0 || k == plan.steps) {
+            write_checkpoint(&sim, &out.csv, every, &ckpt_path)?;
+            checkpointed = Some(k);
+        }
     }
     let wall_s = start.elapsed().as_secs_f64();
     let last = diagnostics::columns(&sim)
@@ -167,6 +334,7 @@ pub fn run_built_with<const D: usize>(
         .collect();
     Ok(RunSummary {
         steps: sim.step_index(),
+        first_step,
         t: sim.time(),
         wall_s,
         out_dir: dir.clone(),

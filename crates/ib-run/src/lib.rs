@@ -13,8 +13,7 @@
 //! ```no_run
 //! use ib_run::{RunOptions, Silent, case, run_case};
 //! let case = case::load("cases/membrane_2d.ron".as_ref()).unwrap();
-//! let summary = run_case(&case, &RunOptions { out_dir: "out/membrane_2d".into() }, &mut Silent)
-//!     .unwrap();
+//! let summary = run_case(&case, &RunOptions::new("out/membrane_2d"), &mut Silent).unwrap();
 //! println!("{} steps in {:.1} s", summary.steps, summary.wall_s);
 //! ```
 #![forbid(unsafe_code)]
@@ -23,6 +22,7 @@ mod build;
 mod build_loads;
 pub mod case;
 pub mod cavity;
+pub mod checkpoint;
 pub mod diagnostics;
 mod driver;
 pub mod heart;
@@ -36,7 +36,8 @@ pub mod tracers;
 
 pub use build::{BuildError, build};
 pub use driver::{
-    Observer, RunError, RunOptions, RunSummary, Silent, run_built, run_built_with, run_case,
+    Observer, RunError, RunOptions, RunSummary, Silent, resume_built_with, resume_case, run_built,
+    run_built_with, run_case,
 };
 pub use initial::exact_velocity;
 pub use loads::PointSource;

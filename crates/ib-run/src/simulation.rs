@@ -37,6 +37,7 @@ use ib_structure::{Structure, TimeFunction};
 use thiserror::Error;
 
 mod access;
+mod checkpoint;
 
 /// A structure and its current configuration.
 #[derive(Debug)]
@@ -176,6 +177,8 @@ pub struct Simulation<const D: usize> {
     step: usize,
     counts: StageCounts,
     last_info: Option<StepInfo>,
+    /// The hash of the case it was built from (0 if built by hand).
+    case_hash: u64,
     work: Workspace<D>,
 }
 
@@ -285,6 +288,7 @@ impl<const D: usize> Simulation<D> {
             step: 0,
             counts: StageCounts::default(),
             last_info: None,
+            case_hash: 0,
             work,
         }
     }

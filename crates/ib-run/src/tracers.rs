@@ -80,6 +80,21 @@ impl<const D: usize> Tracers<D> {
         self.dropped
     }
 
+    /// The index of the next burst of each release (for a checkpoint).
+    pub(crate) fn next_bursts(&self) -> &[u64] {
+        &self.next
+    }
+
+    /// Restores the markers, the next burst of each release and the dropped count from a
+    /// checkpoint.
+    pub(crate) fn restore(&mut self, x: Vec<[f64; D]>, next: Vec<u64>, dropped: usize) {
+        debug_assert_eq!(next.len(), self.releases.len());
+        self.x = x;
+        self.next = next;
+        self.dropped = dropped;
+        self.fit_workspace();
+    }
+
     fn fit_workspace(&mut self) {
         let n = self.x.len();
         self.half.resize(n, [0.0; D]);

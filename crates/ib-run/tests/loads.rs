@@ -72,9 +72,7 @@ fn hydrostatic<const D: usize>() {
         list = list.join(", "),
     ));
     let dir = tempfile::tempdir().unwrap();
-    let opts = RunOptions {
-        out_dir: dir.path().to_path_buf(),
-    };
+    let opts = RunOptions::new(dir.path().to_path_buf());
     run_case(&c, &opts, &mut Silent).unwrap();
     let (cols, rows) = read_csv(&dir.path().join("diagnostics.csv")).unwrap();
     for (k, x) in gauges.iter().enumerate() {

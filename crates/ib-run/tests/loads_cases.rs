@@ -275,9 +275,7 @@ fn schedule(loads: &str) -> Schedule {
     let sim = build::<3>(&c).unwrap();
     let plan = sim.plan().to_string();
     let dir = tempfile::tempdir().unwrap();
-    let opts = RunOptions {
-        out_dir: dir.path().to_path_buf(),
-    };
+    let opts = RunOptions::new(dir.path().to_path_buf());
     let mut last = sim.fluid().p.clone();
     let mut log = Vec::new();
     run_built_with(sim, &opts, &mut Silent, |s| {

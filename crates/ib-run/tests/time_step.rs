@@ -105,14 +105,7 @@ fn a_blow_up_stops_the_run_and_keeps_the_last_good_output() {
     )"#,
     );
     let dir = tempfile::tempdir().unwrap();
-    let err = run_case(
-        &c,
-        &RunOptions {
-            out_dir: dir.path().to_path_buf(),
-        },
-        &mut Silent,
-    )
-    .unwrap_err();
+    let err = run_case(&c, &RunOptions::new(dir.path().to_path_buf()), &mut Silent).unwrap_err();
     let RunError::Step {
         step,
         last_output,

@@ -110,6 +110,11 @@ impl Windkessel {
         self.pressure
     }
 
+    /// Sets `P_c` (restoring a checkpoint).
+    pub(crate) fn restore_pressure(&mut self, pressure: f64) {
+        self.pressure = pressure;
+    }
+
     /// Advances `P_c` from `t_half - dt/2` to `t_half + dt/2` and returns the strength `Q` of
     /// the step (negative when fluid is drawn out), with the source pressure `p(Q)`.
     pub fn step(&mut self, p: PredictedPressure, t_half: f64, dt: f64) -> f64 {

@@ -69,6 +69,21 @@ impl<const D: usize> PointSource<D> {
         self.strength
     }
 
+    /// The strengths of the last two steps, `(Q^{n-1/2}, Q^{n-3/2})` (for a checkpoint).
+    pub(crate) fn history(&self) -> (f64, f64) {
+        (self.strength, self.previous)
+    }
+
+    /// Restores the evolving state from a checkpoint: the last two strengths and, for a
+    /// Windkessel, `P_c` (ignored by the other laws).
+    pub(crate) fn restore(&mut self, strength: f64, previous: f64, windkessel_pressure: f64) {
+        self.strength = strength;
+        self.previous = previous;
+        if let SourceLaw::Windkessel(w) = &mut self.law {
+            w.restore_pressure(windkessel_pressure);
+        }
+    }
+
     /// The Windkessel pressure `P_c` at the current time, if the law is a Windkessel.
     pub fn windkessel_pressure(&self) -> Option<f64> {
         match &self.law {

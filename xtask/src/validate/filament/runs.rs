@@ -197,9 +197,7 @@ pub fn run(base: &Case, v: &Variant, out: &Path) -> anyhow::Result<Record> {
         snapshot: None,
     };
     let start = Instant::now();
-    let opts = RunOptions {
-        out_dir: out.join(&v.label),
-    };
+    let opts = RunOptions::new(out.join(&v.label));
     let mut dropped = 0;
     run_built_with(sim, &opts, &mut Silent, |sim| {
         let x = &sim.bodies()[0].x;

@@ -174,9 +174,7 @@ pub fn run(base: &Case, v: &Variant, period: f64, out: &Path) -> anyhow::Result<
     let y0 = m.mitral_ring.center[1];
     let slab = 0.75 * case.h();
     let start = Instant::now();
-    let opts = RunOptions {
-        out_dir: out.join(&v.label),
-    };
+    let opts = RunOptions::new(out.join(&v.label));
     let sample = |sim: &Simulation<3>, rec: &mut Record| {
         let p = sim.gauge_pressures();
         rec.t.push(sim.time());
