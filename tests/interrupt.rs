@@ -9,7 +9,7 @@
 
 use ib::run::checkpoint::{CASE_FILE, CHECKPOINT_FILE, Checkpoint};
 use ib::run::output::{read_csv, read_pvd};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -112,18 +112,17 @@ fn check_vtk(path: &Path) {
     );
 }
 
-/// Every file in `dir` is complete and readable; returns how many there are. Temporary files
-/// (`.NAME.tmp.*`) are allowed only after a SIGKILL.
-fn check_outputs(dir: &Path, killed: bool) -> usize {
-    let mut n = 0;
+/// Every file in `dir` is complete and readable; returns the names of the temporary files
+/// (`.NAME.tmp.*`, which only a SIGKILL can leave).
+fn check_outputs(dir: &Path) -> BTreeSet<String> {
+    let mut temporaries = BTreeSet::new();
     for e in std::fs::read_dir(dir).unwrap() {
         let path = e.unwrap().path();
         let name = path.file_name().unwrap().to_str().unwrap().to_owned();
         if name.starts_with('.') && name.contains(".tmp.") {
-            assert!(killed, "temporary file {name} left by a handled signal");
+            temporaries.insert(name);
             continue;
         }
-        n += 1;
         match path.extension().and_then(|x| x.to_str()).unwrap_or("") {
             "csv" => {
                 let (header, rows) = read_csv(&path).unwrap();
@@ -146,7 +145,7 @@ fn check_outputs(dir: &Path, killed: bool) -> usize {
             _ => panic!("unexpected file {name}"),
         }
     }
-    n
+    temporaries
 }
 
 /// Every file of `dir` but temporaries, by name, with its bytes.
@@ -182,7 +181,7 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
         String::from_utf8_lossy(&out.stderr)
     );
     let whole = start.elapsed();
-    check_outputs(Path::new(reference), false);
+    assert!(check_outputs(Path::new(reference)).is_empty());
 
     let dir = tmp.path().join("interrupted");
     let dir_s = dir.to_str().unwrap();
@@ -196,6 +195,8 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
     ];
     let mut started = false;
     let mut interrupted = 0;
+    // Temporary files left by a SIGKILL (the only ones allowed).
+    let mut stale = BTreeSet::new();
     for (signal, number) in signals {
         let can_resume = dir.join(CHECKPOINT_FILE).is_file();
         let args: Vec<&str> = if started && can_resume {
@@ -212,7 +213,8 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
             ]
         };
         started = true;
-        let delay = whole.mul_f64(0.1 + 0.5 * rng.next_f64());
+        // Five rounds of at most 0.16 of the whole run each: the run cannot end before three.
+        let delay = whole.mul_f64(0.04 + 0.12 * rng.next_f64());
         let (out, sent) = run_and_signal(&args, delay, signal);
         let stderr = String::from_utf8_lossy(&out.stderr);
         if !sent {
@@ -223,7 +225,7 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
         interrupted += 1;
         if signal == "KILL" {
             assert_eq!(out.status.code(), None);
-            check_outputs(&dir, true);
+            stale = check_outputs(&dir);
             continue;
         }
         assert_eq!(out.status.code(), Some(128 + number), "{stderr}");
@@ -233,7 +235,7 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
                 && stderr.contains(CHECKPOINT_FILE),
             "{stderr}"
         );
-        check_outputs(&dir, false);
+        assert!(check_outputs(&dir).is_subset(&stale), "a handled signal left temporaries");
         Checkpoint::read(&dir.join(CHECKPOINT_FILE)).unwrap();
         assert!(dir.join(CASE_FILE).is_file());
     }
@@ -252,7 +254,7 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    check_outputs(&dir, true);
+    assert!(check_outputs(&dir).is_subset(&stale));
     let (a, b) = (files(Path::new(reference)), files(&dir));
     assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
     for (name, bytes) in &a {
