@@ -235,7 +235,10 @@ fn signals_at_random_moments_leave_whole_files_and_the_run_resumes_bit_identical
                 && stderr.contains(CHECKPOINT_FILE),
             "{stderr}"
         );
-        assert!(check_outputs(&dir).is_subset(&stale), "a handled signal left temporaries");
+        assert!(
+            check_outputs(&dir).is_subset(&stale),
+            "a handled signal left temporaries"
+        );
         Checkpoint::read(&dir.join(CHECKPOINT_FILE)).unwrap();
         assert!(dir.join(CASE_FILE).is_file());
     }

@@ -18,9 +18,9 @@
 //!
 //! With [`RunOptions::checkpoint_every`] the driver writes `DIR/checkpoint.ibck` after every
 //! `N`-th step (after that step's outputs) and after the last one. [`RunOptions::stop`] is
-//! checked between steps: once it is non-zero (a signal handler sets it) the driver finishes
-//! nothing more than the step and writes already done, writes a checkpoint and returns
-//! [`RunError::Interrupted`]. [`resume_case`] continues from `DIR/checkpoint.ibck`: the
+//! checked before every step and after the last: once it is non-zero (a signal handler sets
+//! it) the driver, having finished the step and the writes under way, writes a checkpoint and
+//! returns [`RunError::Interrupted`]. [`resume_case`] continues from `DIR/checkpoint.ibck`: the
 //! diagnostics table is rewritten with the rows the checkpoint holds, each `.pvd` index keeps
 //! its entries up to the checkpoint's time, and the time loop goes on from the checkpoint's
 //! step, so the outputs and the final state are those of an uninterrupted run, bit for bit.
