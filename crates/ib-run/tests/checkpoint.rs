@@ -208,29 +208,13 @@ fn a_damaged_checkpoint_is_refused_and_changes_nothing() {
         std::fs::write(&path, &bytes).unwrap();
         let before = files(dir.path());
         let e = resume_case(&c, &RunOptions::new(dir.path()), &mut Silent).unwrap_err();
-        let ok = match (&e, what) {
-            (
-                RunError::Checkpoint {
-                    source: CheckpointError::CorruptPayload { .. },
-                    ..
-                },
-                "payload",
-            )
-            | (
-                RunError::Checkpoint {
-                    source: CheckpointError::CorruptHeader { .. },
-                    ..
-                },
-                "header",
-            )
-            | (
-                RunError::Checkpoint {
-                    source: CheckpointError::Truncated { .. },
-                    ..
-                },
-                "length",
-            ) => true,
-            _ => false,
+        let RunError::Checkpoint { source, .. } = &e else {
+            panic!("{what}: {e}");
+        };
+        let ok = match what {
+            "payload" => matches!(source, CheckpointError::CorruptPayload { .. }),
+            "header" => matches!(source, CheckpointError::CorruptHeader { .. }),
+            _ => matches!(source, CheckpointError::Truncated { .. }),
         };
         assert!(ok, "{what}: {e}");
         let msg = e.to_string();
