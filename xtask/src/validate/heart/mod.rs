@@ -15,36 +15,37 @@
 //! - `pv_loop_closure`: how far the last beat's pressure–volume loop is from closing
 //!   (relative to its volume and pressure ranges), < 5%; `stroke_work`, its area, > 0.
 //!
-//! Quick (CI): 32^3 (h = 0.5 cm, spacing 0.25 cm) over the first 0.45 s: the atrial kick and
-//! the start of ejection. It checks that the run is stable, that the atrial kick moves blood
-//! forward through the mitral valve and the ventricular contraction forward through the
-//! aortic valve, and the volume bookkeeping.
+//! Quick (CI, in `--all --quick`): 48^3 (h = 0.333 cm, spacing 0.167 cm) over the first
+//! 0.2 s: the atrial kick and the start of the ventricular contraction. It checks that the run
+//! is stable, that the valves move the right way (the kick carries blood forward through the
+//! mitral ring, the closed aortic valve holds the aortic pressure) and the volume bookkeeping.
+//! The ejection is not in it: the full form measures it, and does not pass yet (below).
 //!
 //! Pictures: streaklines on the plane through both valve axes (markers released in bursts
 //! across the mitral ring, with the tails of their last 32 ms, and the heart's points near
 //! the plane), during filling and during ejection; the P–V loop, volumes, flows and pressures.
 //!
-//! # Status: not in `--all` (so not in CI) yet
+//! # Status: the full form does not pass yet
 //!
-//! The quick run (`cargo xtask validate heart --quick`, 32^3, 0.45 s, 250 s wall on a loaded
-//! machine) is stable (largest |u| 241 cm/s) and the atrial kick moves 1.5 mL forward through
-//! the mitral ring, but the heart does not eject:
+//! Probes on the case's 64^3 grid over the first 0.36 s (`ib run` on `cases/heart_left.ron`
+//! with `end_time: 0.36`; diagnostics read from `diagnostics.csv`):
 //!
-//! - `aortic_volume_early_systole` = -0.09 mL: the ventricular pressure peaks at 50 mmHg
-//!   (t = 0.36 s) while the aortic gauge reads 95 mmHg, so the aortic valve stays shut. The
-//!   ventricle cannot build pressure because the mitral valve does not close: 7.3 mL flow back
-//!   into the atrium during the contraction (the atrium grows from 34 to 45 mL). And at
-//!   h = 0.5 cm the aortic sink's kernel (radius 2h = 1 cm) is as wide as the aorta, so part of
-//!   its flow goes outside the vessel: 32^3 is too coarse for the vessels' loads.
-//! - `volume_bookkeeping_error` = 0.33: the cavity lost 4.2 mL more than went through its two
-//!   rings (the range of `v_lv` was 12.9 mL): flow through the coarse walls (spacing 0.25 cm on
-//!   h = 0.5 cm).
+//! - With only the papillary tips tethered in space the heart drifted 6.8 cm down in 0.6 s:
+//!   those tethers were the only external force, and a tether fixed in space feeds the mean
+//!   flow (the momentum balance is now in the diagnostics). The vessel caps are anchored and
+//!   the tips carried by the wall; the epicardium's soft support took the ventricle's swing on
+//!   its vessels under the atrial jet from 1.46 to 0.76 cm (largest centroid displacement).
+//! - The atrial kick fills the ventricle by 6.1 mL through the mitral ring (peak 140 mL/s).
+//! - The mitral valve nearly closes but leaks: in the contraction 15–44 mL/s flow back at a
+//!   ventricular pressure of 40–57 mmHg (104 mL/s at 38 mmHg before the chordae were made
+//!   slack and the posterior leaflet longer), so the ventricle reaches only 57 mmHg at
+//!   0.36 s, just below the aorta's 61 mmHg: the aortic valve has barely begun to open. The
+//!   anterior leaflet billows above the ring and the posterior one does not reach it.
+//! - Volume bookkeeping: the cavity and the ring meters agree to 0.48 mL (0.4% of the cavity).
 //!
-//! An earlier cusp layout (circumferential arcs about the valve centre) locked the aortic
-//! valve shut whatever the pressure; the builder's cusps now have commissure-to-commissure
-//! fibers that open without stretching. What remains: mitral closure (leaflet length and
-//! slack, chordae), the ventricle's active tension, a quick form on a grid fine enough for the
-//! vessels (48^3 or 64^3 over a short time), and the cost of a 64^3 beat.
+//! What remains: a mitral valve that seals (a coaptation geometry built in, or leaflets built
+//! closed like the aortic cusps), then the three-beat run; the cost of a 64^3 beat is ~22
+//! minutes at 0.078 s per step.
 
 mod metrics;
 mod pictures;
