@@ -117,7 +117,7 @@ impl<const D: usize> Elliptic<D> {
             }),
         });
         let mut e = Self::build(grid, axes)?;
-        e.set_diag_uniform(0.0);
+        e.set_diag_uniform(0.0)?;
         Ok(e)
     }
 
@@ -141,17 +141,25 @@ impl<const D: usize> Elliptic<D> {
         self.mg.set_coarsening(c).map_err(mg_error)
     }
 
-    pub(crate) fn set_diag_uniform(&mut self, a: f64) {
+    ///
+    /// # Errors
+    /// [`FluidError::Multigrid`] if the hierarchy refuses the diagonal (negative or not
+    /// finite, or a singular coarsest level).
+    pub(crate) fn set_diag_uniform(&mut self, a: f64) -> Result<(), FluidError> {
         self.mg
             .update_diag(Coefficient::Uniform(a))
-            .expect("a uniform non-negative diagonal is valid");
+            .map_err(mg_error)?;
         self.diag_uniform = Some(a);
         self.jacobi = self.jacobi_for(a);
+        Ok(())
     }
 
     /// Sets a positive diagonal field; when the operator is then diagonally dominant enough
     /// for Jacobi preconditioning, only the finest level is updated (no re-coarsening).
-    pub(crate) fn set_diag_field(&mut self, a: &[f64]) {
+    ///
+    /// # Errors
+    /// As [`Self::set_diag_uniform`].
+    pub(crate) fn set_diag_field(&mut self, a: &[f64]) -> Result<(), FluidError> {
         let a_min = a.iter().copied().fold(f64::INFINITY, f64::min);
         self.jacobi = self.jacobi_for(a_min);
         let c = Coefficient::Field(a);
@@ -160,38 +168,49 @@ impl<const D: usize> Elliptic<D> {
         } else {
             self.mg.update_diag(c)
         };
-        r.expect("the diagonal field is checked positive by the solver");
+        r.map_err(mg_error)?;
         self.diag_uniform = None;
         self.diag_field.clear();
         self.diag_field.extend_from_slice(a);
+        Ok(())
     }
 
     /// Sets a uniform `beta` (skipped when unchanged). Call before the diagonal: the choice
     /// of preconditioner is made when the diagonal is set.
-    pub(crate) fn set_beta_uniform(&mut self, b: f64) {
+    ///
+    /// # Errors
+    /// [`FluidError::Multigrid`] if the hierarchy refuses it (not finite, or a singular
+    /// coarsest level: a `beta` so large against the diagonal that the operator is singular
+    /// in floating point).
+    pub(crate) fn set_beta_uniform(&mut self, b: f64) -> Result<(), FluidError> {
         if b <= 0.0 || self.beta_uniform == Some(b) {
-            return; // mu = 0: the Helmholtz operator is not used.
+            return Ok(()); // mu = 0: the Helmholtz operator is not used.
         }
+        // Forget the old value first, so a refused update is not skipped next time.
+        self.beta_uniform = None;
         for axis in 0..D {
             self.mg
                 .update_beta(axis, Coefficient::Uniform(b))
-                .expect("a uniform positive beta is valid");
+                .map_err(mg_error)?;
         }
         self.beta_uniform = Some(b);
+        Ok(())
     }
 
     /// Sets `beta` on every axis from fields and a uniform diagonal `a`, re-coarsening once.
-    pub(crate) fn set_beta_fields(&mut self, betas: [&[f64]; D], a: f64) {
+    ///
+    /// # Errors
+    /// As [`Self::set_beta_uniform`].
+    pub(crate) fn set_beta_fields(&mut self, betas: [&[f64]; D], a: f64) -> Result<(), FluidError> {
         let c = Coefficients {
             diag: Coefficient::Uniform(a),
             beta: betas.map(Coefficient::Field),
         };
-        self.mg
-            .set_coefficients(&c)
-            .expect("1/rho is positive where the density was checked");
+        self.mg.set_coefficients(&c).map_err(mg_error)?;
         self.diag_uniform = Some(a);
         self.beta_uniform = None;
         self.jacobi = false;
+        Ok(())
     }
 
     /// `out = c L x` with the homogeneous closures, where the operator's `beta` is `c`:

@@ -60,7 +60,7 @@ pub enum FluidError {
     },
     /// The density is not positive and finite somewhere (too much negative excess mass).
     #[error(
-        "the density {value} at a face of normal {axis} (index {index}) must be positive and finite"
+        "the density {value} at a face of normal {axis} (index {index}) must be positive and finite, with rho/dt + drag/2 and 1/rho finite"
     )]
     BadDensity {
         /// Face normal.

@@ -130,20 +130,29 @@ impl<const D: usize> MultigridSolver<D> {
     }
 
     /// Sets the coefficients of the Helmholtz and Poisson operators for this step.
-    fn set_coefficients(&mut self, density: Option<&FaceVector<D>>, dt: f64) {
+    ///
+    /// # Errors
+    /// [`FluidError::Multigrid`] if a hierarchy refuses them (a viscosity so large against
+    /// `rho/dt` that the Helmholtz operator is singular in floating point, say).
+    fn set_coefficients(
+        &mut self,
+        density: Option<&FaceVector<D>>,
+        dt: f64,
+    ) -> Result<(), FluidError> {
         let uniform = density.is_none();
         if uniform && self.coefficients_for == Some((dt, true)) {
-            return;
+            return Ok(());
         }
+        self.coefficients_for = None;
         let (rho, drag, mu) = (self.params.rho, self.params.drag, self.params.mu);
         match density {
             None => {
                 for v in &mut self.velocity {
-                    v.set_beta_uniform(0.5 * mu);
-                    v.set_diag_uniform(rho / dt + 0.5 * drag);
+                    v.set_beta_uniform(0.5 * mu)?;
+                    v.set_diag_uniform(rho / dt + 0.5 * drag)?;
                 }
-                self.pressure.set_diag_uniform(0.0);
-                self.pressure.set_beta_uniform(1.0 / rho);
+                self.pressure.set_diag_uniform(0.0)?;
+                self.pressure.set_beta_uniform(1.0 / rho)?;
             }
             Some(r) => {
                 for d in 0..D {
@@ -154,14 +163,15 @@ impl<const D: usize> MultigridSolver<D> {
                         *a = r / dt + 0.5 * drag;
                         *b = 1.0 / r;
                     }
-                    self.velocity[d].set_beta_uniform(0.5 * mu);
-                    self.velocity[d].set_diag_field(diag);
+                    self.velocity[d].set_beta_uniform(0.5 * mu)?;
+                    self.velocity[d].set_diag_field(diag)?;
                 }
                 let betas = std::array::from_fn(|d| self.beta.component(d).as_slice());
-                self.pressure.set_beta_fields(betas, 0.0);
+                self.pressure.set_beta_fields(betas, 0.0)?;
             }
         }
         self.coefficients_for = Some((dt, uniform));
+        Ok(())
     }
 
     #[track_caller]
@@ -197,10 +207,23 @@ impl<const D: usize> MultigridSolver<D> {
         if forcing.body.iter().any(|b| !b.is_finite()) {
             return Err(FluidError::NonFinite { what: "body force" });
         }
+        // The Helmholtz diagonal `rho/dt + drag/2` and the Poisson coefficient `1/rho` must be
+        // finite too (a huge density or a subnormal step would overflow them).
+        let drag = self.params.drag;
+        let usable = |r: f64| {
+            r.is_finite() && r > 0.0 && (r / dt + 0.5 * drag).is_finite() && (1.0 / r).is_finite()
+        };
+        if forcing.density.is_none() && !usable(self.params.rho) {
+            return Err(FluidError::BadParameter {
+                name: "dt",
+                value: dt,
+                requirement: "such that rho/dt + drag/2 and 1/rho are finite",
+            });
+        }
         if let Some(r) = forcing.density {
             for d in 0..D {
                 let rs = r.component(d).as_slice();
-                if let Some(index) = rs.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+                if let Some(index) = rs.iter().position(|&v| !usable(v)) {
                     let value = rs[index];
                     return Err(FluidError::BadDensity {
                         axis: d,
@@ -267,7 +290,7 @@ impl<const D: usize> FluidSolver<D> for MultigridSolver<D> {
     ) -> Result<StepInfo, FluidError> {
         self.check_shapes(state, forcing);
         self.check_inputs(forcing, dt)?;
-        self.set_coefficients(forcing.density, dt);
+        self.set_coefficients(forcing.density, dt)?;
         let g = &self.grid;
         let (rho0, mu) = (self.params.rho, self.params.mu);
         let h2 = g.h() * g.h();
