@@ -15,7 +15,7 @@ pub enum CaseError {
         source: std::io::Error,
     },
     /// The RON text does not fit the schema (syntax, unknown field, wrong type, bad number).
-    #[error("{file}:{line}:{col}: {message}")]
+    #[error("{file}:{line}:{col}: {}{message}", in_field(field))]
     Parse {
         /// The file.
         file: PathBuf,
@@ -23,6 +23,8 @@ pub enum CaseError {
         line: usize,
         /// Column (1-based).
         col: usize,
+        /// Path of the field the parser stopped in, e.g. `time.dt` (empty at the top level).
+        field: String,
         /// What is wrong, as the parser says it.
         message: String,
     },
@@ -40,4 +42,13 @@ pub enum CaseError {
         /// The bad value and what is allowed.
         message: String,
     },
+}
+
+/// `field `PATH`: ` before a message, or nothing at the top level.
+fn in_field(field: &str) -> String {
+    if field.is_empty() {
+        String::new()
+    } else {
+        format!("field `{field}`: ")
+    }
 }

@@ -2,6 +2,7 @@
 
 use super::error::CaseError;
 use super::schema::Case;
+use super::text;
 use super::validate::{Problem, validate};
 use std::path::Path;
 
@@ -15,15 +16,34 @@ pub fn load(path: &Path) -> Result<Case, CaseError> {
 }
 
 /// Parses and checks case text; `file` is only used in error messages.
+///
+/// Three stages, each error naming the field: the RON parse against the schema (syntax,
+/// types, the checked numbers), the rule that every number is finite (a `NaN`, `inf` or
+/// overflowing literal anywhere, also in fields the schema takes as plain numbers), then the
+/// checks across fields ([`validate`]).
 pub fn parse(text: &str, file: &Path) -> Result<Case, CaseError> {
-    let case: Case = ron::Options::default()
-        .from_str(text)
-        .map_err(|e| CaseError::Parse {
+    let case: Case = ron::Options::default().from_str(text).map_err(|e| {
+        let (line, col) = (e.span.start.line, e.span.start.col);
+        CaseError::Parse {
             file: file.to_path_buf(),
-            line: e.span.start.line,
-            col: e.span.start.col,
+            line,
+            col,
+            field: text::field_path(text, text::offset_of(text, line, col)),
             message: e.code.to_string(),
-        })?;
+        }
+    })?;
+    if let Some((at, value)) = text::first_non_finite(text) {
+        let (line, col) = text::line_col(text, at);
+        return Err(CaseError::Invalid {
+            file: file.to_path_buf(),
+            line,
+            col,
+            field: text::field_path(text, at),
+            message: format!(
+                "value {value} is not allowed: every number in a case file must be finite"
+            ),
+        });
+    }
     validate(&case).map_err(|p| invalid(text, file, p))?;
     Ok(case)
 }
@@ -39,76 +59,24 @@ fn invalid(text: &str, file: &Path, p: Problem) -> CaseError {
     }
 }
 
-/// Line and column (1-based) of the problem's key: its first occurrence as a word after the
-/// anchor (the n-th occurrence of the anchor key after the section key, or after the start),
-/// ignoring `//` comments. Falls back to 1:1.
+/// Line and column (1-based) of the problem's key: its first occurrence as an identifier
+/// after the anchor (the n-th occurrence of the anchor key after the section key, or after
+/// the start), outside comments and strings. Falls back to 1:1.
 fn locate(text: &str, p: &Problem) -> (usize, usize) {
-    let code = strip_comments(text);
     let mut from = 0;
     if let Some(section) = p.section {
-        match find_word(&code, section, 0, 0) {
+        match text::find_ident(text, section, 0, 0) {
             Some(i) => from = i,
             None => return (1, 1),
         }
     }
     if let Some((akey, n)) = p.anchor {
-        match find_word(&code, akey, from, n) {
+        match text::find_ident(text, akey, from, n) {
             Some(i) => from = i,
             None => return (1, 1),
         }
     }
-    let at = find_word(&code, p.key, from, 0).unwrap_or(from);
-    let line = code[..at].matches('\n').count() + 1;
-    let col = at - code[..at].rfind('\n').map_or(0, |i| i + 1) + 1;
-    (line, col)
-}
-
-/// The text with `//` comments blanked out (same length, so offsets still match).
-fn strip_comments(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for line in text.split_inclusive('\n') {
-        let mut in_str = false;
-        let mut cut = line.len();
-        let b = line.as_bytes();
-        for i in 0..b.len() {
-            match b[i] {
-                b'"' => in_str = !in_str,
-                b'/' if !in_str && i + 1 < b.len() && b[i + 1] == b'/' => {
-                    cut = i;
-                    break;
-                }
-                _ => {}
-            }
-        }
-        out.push_str(&line[..cut]);
-        out.extend(
-            line[cut..]
-                .chars()
-                .map(|c| if c == '\n' { '\n' } else { ' ' }),
-        );
-    }
-    out
-}
-
-/// Byte offset of the `skip`-th occurrence (0-based) of `key` as a whole word at or after `from`.
-fn find_word(text: &str, key: &str, from: usize, skip: usize) -> Option<usize> {
-    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
-    let b = text.as_bytes();
-    let mut seen = 0;
-    let mut start = from;
-    while let Some(off) = text[start..].find(key) {
-        let i = start + off;
-        let before = i == 0 || !is_word(b[i - 1]);
-        let after = i + key.len() >= b.len() || !is_word(b[i + key.len()]);
-        if before && after {
-            if seen == skip {
-                return Some(i);
-            }
-            seen += 1;
-        }
-        start = i + key.len();
-    }
-    None
+    text::line_col(text, text::find_ident(text, p.key, from, 0).unwrap_or(from))
 }
 
 #[cfg(test)]

@@ -10,10 +10,12 @@ mod numbers;
 mod schema;
 mod schema_heart;
 mod schema_loads;
+mod text;
 mod validate;
 mod validate_flow;
 mod validate_heart;
 mod validate_loads;
+mod validate_size;
 
 pub use error::CaseError;
 pub use load::{load, parse};
@@ -21,6 +23,7 @@ pub use numbers::{AtLeast3, Finite, NonNegative, Positive};
 pub use schema::*;
 pub use validate::shape_point_count;
 pub use validate_flow::{sides, spreads_mass};
+pub use validate_size::{MAX_CELLS, MAX_POINTS, MAX_STEPS};
 
 impl Case {
     /// Dimension of the case (2 or 3): the length of `grid.cells`.

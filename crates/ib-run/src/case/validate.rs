@@ -3,7 +3,7 @@
 use super::schema::{
     Case, ForceSpec, InitialVelocity, ShapeSpec, SideSpec, TetherMotion, TracerSpec,
 };
-use super::validate_flow::sides;
+use super::validate_flow::{in_domain, sides};
 
 /// One problem found in a case: the field path, a text to find it by in the source, and why.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +41,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             format!("has {d} entries: the dimension must be 2 or 3"),
         ));
     }
+    super::validate_size::validate_cells(case)?;
     let len = |field: String, key: &'static str, v: &[f64]| -> Result<(), Problem> {
         if v.len() != d {
             return Err(problem(
@@ -90,7 +91,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                 format!("grid.cells[{a}]"),
                 "cells",
                 format!(
-                    "gives spacing {} on axis {a} but {} on axis 0: the spacing must be the same on every axis",
+                    "gives spacing (upper - lower) / cells = {} on axis {a} but {} on axis 0: the spacing must be the same on every axis",
                     h[a], h[0]
                 ),
             ));
@@ -126,6 +127,8 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
         len("body_force".into(), "body_force", &case.body_force)?;
     }
     super::validate_flow::validate_flow(case, d)?;
+    super::validate_size::validate_steps(case)?;
+    super::validate_size::validate_points(case)?;
     let dt = case.time.dt.get();
     let steps = (case.time.end_time.get() / dt).round();
     let end = case.time.end_time.get();
@@ -149,8 +152,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             ),
         ));
     }
-    let inside =
-        |x: &[f64]| (0..d).all(|a| x[a] >= case.grid.lower[a] && x[a] <= case.grid.upper[a]);
+    let inside = |x: &[f64]| in_domain(case, x);
     super::validate_heart::validate_heart(case, d)?;
     let mut names = super::validate_heart::reserved(case).0;
     for (i, s) in case.structures.iter().enumerate() {
@@ -218,7 +220,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
                     field,
                     key,
                     format!(
-                        "a structure point {x:?} lies outside the domain {:?}..{:?}",
+                        "a structure point {x:?} lies outside the domain {:?}..{:?} along a bounded axis",
                         case.grid.lower, case.grid.upper
                     ),
                 ))
@@ -347,6 +349,20 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
             ));
         }
     }
+    let out = &case.output;
+    for (field, key, v) in [
+        ("output.interval", "interval", Some(out.interval)),
+        ("output.vtk_interval", "vtk_interval", out.vtk_interval),
+    ] {
+        if v == Some(0) {
+            return Err(problem(
+                field.into(),
+                key,
+                "value 0 is not allowed: give the number of steps between two outputs, at least 1"
+                    .into(),
+            ));
+        }
+    }
     Ok(())
 }
 
@@ -365,13 +381,17 @@ fn check_uniform_velocity(case: &Case, v: &[f64]) -> Result<(), Problem> {
     Ok(())
 }
 
-/// Number of points a shape places.
+/// Number of points a shape places (`usize::MAX` if it does not fit).
 pub fn shape_point_count(shape: &ShapeSpec) -> usize {
     match shape {
         ShapeSpec::Ellipse { points, .. } | ShapeSpec::Circle { points, .. } => points.get(),
         ShapeSpec::Segment { points, .. } => *points,
         ShapeSpec::Ellipsoid { refinement, .. } | ShapeSpec::Sphere { refinement, .. } => {
-            10 * 4usize.pow(*refinement as u32) + 2
+            // Saturating: a refinement beyond the builder's limit is refused on load.
+            4usize
+                .saturating_pow(u32::try_from(*refinement).unwrap_or(u32::MAX))
+                .saturating_mul(10)
+                .saturating_add(2)
         }
         ShapeSpec::Points(p) => p.len(),
     }

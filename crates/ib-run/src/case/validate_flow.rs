@@ -18,6 +18,16 @@ pub fn sides(case: &Case, a: usize) -> Option<(SideSpec, SideSpec)> {
     }
 }
 
+/// Whether the point `x` (one finite entry per axis) lies in the domain: within
+/// `grid.lower..=grid.upper` along every bounded axis. Along a periodic axis every coordinate
+/// is in the domain: a point and its periodic images spread and interpolate identically, so a
+/// structure may straddle the periodic boundary with unwrapped, continuous coordinates.
+pub fn in_domain(case: &Case, x: &[f64]) -> bool {
+    (0..x.len()).all(|a| {
+        sides(case, a).is_none() || (x[a] >= case.grid.lower[a] && x[a] <= case.grid.upper[a])
+    })
+}
+
 /// True if some structure spreads its mass onto the grid.
 pub fn spreads_mass(case: &Case) -> bool {
     case.structures

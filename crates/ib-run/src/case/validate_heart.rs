@@ -62,6 +62,17 @@ pub fn validate_heart(case: &Case, d: usize) -> Result<(), Problem> {
             ),
         ));
     }
+    if p.spacing < 0.125 * h {
+        return Err(at(
+            "heart.spacing".into(),
+            "spacing",
+            format!(
+                "value {} is smaller than h/8 = {}: allowed is h/8 <= spacing <= h (the default h/2 already keeps the sheets tight; finer would multiply the points by (h/2 / spacing)^2)",
+                p.spacing,
+                0.125 * h
+            ),
+        ));
+    }
     p.validate().map_err(|e| match &e {
         HeartError::InvalidParameter { field, .. } | HeartError::Geometry { field, .. } => {
             at(format!("heart.params.{field}"), "params", format!("{e}"))

@@ -2,7 +2,7 @@
 
 use super::schema::{Case, MeterSpec, SourceLawSpec};
 use super::validate::{Problem, shape_point_count};
-use super::validate_flow::sides;
+use super::validate_flow::{in_domain, sides};
 use ib_structure::TimeFunction;
 use std::collections::HashSet;
 
@@ -245,11 +245,11 @@ fn check_point(
 ) -> Result<(), Problem> {
     check_vector(d, at, field.to_string(), key, x)?;
     let (lo, hi) = (&case.grid.lower, &case.grid.upper);
-    if (0..d).any(|a| x[a] < lo[a] || x[a] > hi[a]) {
+    if !in_domain(case, x) {
         return Err(at(
             field.to_string(),
             key,
-            format!("value {x:?} lies outside the domain {lo:?}..{hi:?}"),
+            format!("value {x:?} lies outside the domain {lo:?}..{hi:?} along a bounded axis"),
         ));
     }
     let gap = case.kernel.clearance() * case.h();

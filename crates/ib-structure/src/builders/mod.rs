@@ -23,7 +23,7 @@ mod surfaces;
 
 pub use curves::{circle, ellipse, segment};
 pub use heart::{LeftHeart, LeftHeartParams, left_heart};
-pub use icosphere::{ellipsoid, sphere};
+pub use icosphere::{MAX_REFINEMENT, ellipsoid, sphere};
 pub use lattice::lattice;
 pub use surfaces::{sheet, tube};
 

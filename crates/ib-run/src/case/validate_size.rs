@@ -1,0 +1,130 @@
+//! Limits on the size of a case, checked on load before anything is allocated: the number of
+//! cells, of time steps and of Lagrangian points (structure points and tracer markers). A case
+//! beyond them (a typo such as `cells: [1024, 1024, 1024]` or `dt: 1e-12`) is refused with its
+//! size and the limit, instead of exhausting the memory or running for years.
+
+use super::schema::{Case, ShapeSpec, TracerSpec};
+use super::validate::{Problem, problem, shape_point_count};
+use ib_structure::builders::MAX_REFINEMENT;
+
+/// Most cells a grid may have: `2^27 = 512^3`.
+pub const MAX_CELLS: usize = 1 << 27;
+/// Most time steps a run may take.
+pub const MAX_STEPS: f64 = 1e9;
+/// Most Lagrangian points a case may have, structures and tracer markers together (tracer
+/// bursts counted over the whole run): `2^24`.
+pub const MAX_POINTS: usize = 1 << 24;
+
+/// Checks the cell count (`grid.cells` already has 2 or 3 entries).
+pub fn validate_cells(case: &Case) -> Result<(), Problem> {
+    let cells = &case.grid.cells;
+    let total = cells.iter().try_fold(1usize, |acc, &n| acc.checked_mul(n));
+    match total {
+        Some(n) if n <= MAX_CELLS => Ok(()),
+        _ => Err(problem(
+            "grid.cells".into(),
+            "cells",
+            format!(
+                "value {cells:?} gives {} cells; at most {MAX_CELLS} (512^3) are allowed",
+                total.map_or("more than 2^64".to_string(), |n| n.to_string())
+            ),
+        )),
+    }
+}
+
+/// Checks the number of time steps, `end_time / dt`.
+pub fn validate_steps(case: &Case) -> Result<(), Problem> {
+    let (dt, end) = (case.time.dt.get(), case.time.end_time.get());
+    let steps = (end / dt).round();
+    if steps <= MAX_STEPS {
+        return Ok(());
+    }
+    Err(problem(
+        "time.end_time".into(),
+        "end_time",
+        format!(
+            "value {end} is {steps:e} time steps of dt = {dt}; at most {MAX_STEPS:e} steps are allowed"
+        ),
+    ))
+}
+
+/// Checks the refinement of icosphere shapes and the total number of Lagrangian points.
+pub fn validate_points(case: &Case) -> Result<(), Problem> {
+    let mut total = 0usize;
+    for (i, s) in case.structures.iter().enumerate() {
+        let at = |field: &str, key: &'static str, message: String| Problem {
+            field: format!("structures[{i}].{field}"),
+            key,
+            anchor: Some(("name", i)),
+            section: Some("structures"),
+            message,
+        };
+        if let ShapeSpec::Ellipsoid { refinement, .. } | ShapeSpec::Sphere { refinement, .. } =
+            &s.shape
+            && *refinement > MAX_REFINEMENT
+        {
+            return Err(at(
+                "shape.refinement",
+                "refinement",
+                format!(
+                    "value {refinement} is not allowed: at most {MAX_REFINEMENT} (10 4^m + 2 points at level m)"
+                ),
+            ));
+        }
+        total = total.saturating_add(shape_point_count(&s.shape));
+        if total > MAX_POINTS {
+            return Err(at(
+                "shape",
+                "shape",
+                format!(
+                    "places {} points, which makes {total} Lagrangian points in all; at most {MAX_POINTS} are allowed",
+                    shape_point_count(&s.shape)
+                ),
+            ));
+        }
+    }
+    let end = case.time.end_time.get();
+    for (i, t) in case.tracers.iter().enumerate() {
+        let markers = match t {
+            TracerSpec::Line { points, .. } => *points,
+            TracerSpec::Bursts {
+                points,
+                first,
+                every,
+                ..
+            } => {
+                let bursts = if first.get() > end {
+                    0.0
+                } else {
+                    ((end - first.get()) / every.get()).floor() + 1.0
+                };
+                let markers = bursts * *points as f64;
+                if markers > MAX_POINTS as f64 {
+                    usize::MAX
+                } else {
+                    markers as usize
+                }
+            }
+            TracerSpec::Lattice { counts, .. } => counts
+                .iter()
+                .try_fold(1usize, |acc, &n| acc.checked_mul(n))
+                .unwrap_or(usize::MAX),
+        };
+        total = total.saturating_add(markers);
+        if total > MAX_POINTS {
+            return Err(problem(
+                format!("tracers[{i}]"),
+                "tracers",
+                format!(
+                    "releases {} markers over the run, which makes more Lagrangian points in all than the {MAX_POINTS} allowed: at most {MAX_POINTS}",
+                    if markers == usize::MAX {
+                        "too many".to_string()
+                    } else {
+                        markers.to_string()
+                    }
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
