@@ -49,6 +49,44 @@ fn a_point_that_reaches_the_wall_clearance_stops_the_run_with_its_name_point_and
 }
 
 #[test]
+fn a_point_carried_to_the_outflow_side_stops_the_run_when_it_reaches_the_clearance() {
+    // A free point on the centre line, 0.275 upstream of the clearance limit x = 2 - 2 h =
+    // 1.875, carried by the channel flow (centre speed 1.5 once developed, from rest) reaches
+    // it after some tens of steps.
+    let c = channel(r#"structures: [(name: "drifter", shape: Points([[1.6, 0.5]]), forces: [])],"#)
+        .unwrap();
+    let mut sim = build::<2>(&c).unwrap();
+    let mut last_x = 0.0;
+    for _ in 0..400 {
+        match sim.step() {
+            Ok(_) => last_x = sim.bodies()[0].x[0][0],
+            Err(e) => {
+                let text = e.to_string();
+                let StepError::Boundary {
+                    structure, step, ..
+                } = &e
+                else {
+                    panic!("expected a boundary error, got {e}");
+                };
+                assert_eq!(structure, "drifter");
+                assert!((20..200).contains(step), "stopped at step {step}");
+                for want in ["`drifter`", "point 0", "axis 0", "clearance", "0.125"] {
+                    assert!(text.contains(want), "{text:?} lacks {want:?}");
+                }
+                // The step checks X^n and X^{n+1/2} before spreading: it stops as soon as
+                // the point (at X^n, or half a step on) is past the limit, not later.
+                assert!(
+                    last_x > 1.85 && last_x < 1.875 + 0.01,
+                    "last position {last_x}"
+                );
+                return;
+            }
+        }
+    }
+    panic!("the point never reached the outflow side (last x = {last_x})");
+}
+
+#[test]
 fn the_inflow_profile_is_written_into_the_boundary_faces() {
     let c = channel("").unwrap();
     let mut sim = build::<2>(&c).unwrap();
