@@ -20,7 +20,8 @@ use ib_grid::{Boundary, Grid};
 ///
 /// (evaluated in grid units as `W/2 <= (x_e - origin_e) * (1/h) <= n_e - W/2`). A point exactly
 /// at the limit is accepted; its stencil then ends on the boundary face with a zero weight.
-/// Along periodic axes any finite coordinate is accepted. The clearance per kernel is
+/// Along periodic axes any finite coordinate within [`MAX_PERIODIC_CELLS`] cells of the
+/// origin is accepted (a point and its periodic images spread identically). The clearance per kernel is
 /// [`KernelKind::clearance`] cells: 1.5 for IB3 and the quadratic B-spline, 2 for IB4, the
 /// cosine kernel and the cubic B-spline, 2.5 for the quartic and 3 for IB6 and the quintic
 /// B-spline.
@@ -34,7 +35,8 @@ use ib_grid::{Boundary, Grid};
 /// For the first point (then the first axis) at fault:
 /// [`DeltaError::NonFinitePosition`] for a NaN or infinite coordinate,
 /// [`DeltaError::TooCloseToBoundary`] for a point too close to, or beyond, a boundary of a
-/// bounded axis; [`DeltaError::UnsupportedBoundary`] if the grid has a boundary kind this
+/// bounded axis; [`DeltaError::FarOutsidePeriodicBox`] for a point more than
+/// [`MAX_PERIODIC_CELLS`] cells from the origin along a periodic axis; [`DeltaError::UnsupportedBoundary`] if the grid has a boundary kind this
 /// crate does not know.
 pub fn check_clearance<const D: usize>(
     kernel: KernelKind,
@@ -51,6 +53,11 @@ pub fn check_clearance<const D: usize>(
         None => Ok(()),
     }
 }
+
+/// How far from the grid origin, in cells, [`check_clearance`] accepts a point along a
+/// periodic axis: `2^52`, where a coordinate still resolves a cell (farther, the stencil's
+/// first index overflows and the weights turn NaN).
+pub const MAX_PERIODIC_CELLS: f64 = 4_503_599_627_370_496.0;
 
 /// The grid geometry of the clearance rule, shared by the spreading frames.
 #[derive(Clone, Debug)]
@@ -136,7 +143,17 @@ impl<const D: usize> Geometry<D> {
                 });
             }
             let g = self.coordinate(x, e);
-            (!self.periodic[e] && !self.clear(e, g, half)).then(|| DeltaError::TooCloseToBoundary {
+            if self.periodic[e] {
+                return (g.abs() > MAX_PERIODIC_CELLS).then_some(
+                    DeltaError::FarOutsidePeriodicBox {
+                        point: k,
+                        axis: e,
+                        coordinate: x[e],
+                        limit: MAX_PERIODIC_CELLS,
+                    },
+                );
+            }
+            (!self.clear(e, g, half)).then(|| DeltaError::TooCloseToBoundary {
                 point: k,
                 axis: e,
                 coordinate: x[e],

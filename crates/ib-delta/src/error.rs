@@ -52,6 +52,23 @@ pub enum DeltaError {
         /// The required clearance `W h / 2`.
         required: f64,
     },
+    /// A point lies so far outside the box along a periodic axis (more than
+    /// [`crate::MAX_PERIODIC_CELLS`] cells from the origin) that its position within a cell
+    /// is lost to round-off and its stencil cannot be indexed.
+    #[error(
+        "point {point} at coordinate {coordinate} along periodic grid axis {axis} lies more \
+         than {limit:e} cells from the grid origin: its position cannot be resolved"
+    )]
+    FarOutsidePeriodicBox {
+        /// Index of the point in the slice given.
+        point: usize,
+        /// The axis.
+        axis: usize,
+        /// The point's coordinate along that axis.
+        coordinate: f64,
+        /// The limit in cells, [`crate::MAX_PERIODIC_CELLS`].
+        limit: f64,
+    },
     /// A point has a NaN or infinite coordinate.
     #[error("point {point} has the non-finite coordinate {coordinate} along grid axis {axis}")]
     NonFinitePosition {

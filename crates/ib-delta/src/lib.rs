@@ -153,7 +153,7 @@ mod spread;
 mod stencil;
 mod support;
 
-pub use clearance::check_clearance;
+pub use clearance::{MAX_PERIODIC_CELLS, check_clearance};
 pub use error::DeltaError;
 pub use interpolate::{
     interpolate_cell, interpolate_cell_with, interpolate_face, interpolate_face_with,

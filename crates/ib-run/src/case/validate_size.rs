@@ -12,8 +12,8 @@ pub const MAX_CELLS: usize = 1 << 27;
 /// Most time steps a run may take.
 pub const MAX_STEPS: f64 = 1e9;
 /// Most Lagrangian points a case may have, structures and tracer markers together (tracer
-/// bursts counted over the whole run): `2^24`.
-pub const MAX_POINTS: usize = 1 << 24;
+/// bursts counted over the whole run): `2^24`, the limit of one shape builder.
+pub const MAX_POINTS: usize = ib_structure::builders::MAX_POINTS;
 
 /// Checks the cell count (`grid.cells` already has 2 or 3 entries).
 pub fn validate_cells(case: &Case) -> Result<(), Problem> {

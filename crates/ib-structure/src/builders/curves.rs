@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use super::{Shape, finite_point};
+use super::{Shape, finite_point, point_count};
 use crate::error::{at_least, positive};
 use crate::{StructureError, Topology};
 
@@ -13,22 +13,24 @@ use crate::{StructureError, Topology};
 /// Its shoelace area is `(n/2) a b sin(2 pi / n)`, which tends to `pi a b`. For `n` a multiple
 /// of 4 its extents are exactly `2a` and `2b` (up to round-off).
 ///
-/// Errors: `n < 3`, a non-finite centre, `a` or `b` not finite and > 0.
+/// Errors: `n < 3` or above [`super::MAX_POINTS`], a non-finite centre, `a` or `b` not finite and > 0.
 pub fn ellipse(center: [f64; 2], a: f64, b: f64, n: usize) -> Result<Shape<2>, StructureError> {
     finite_point("center", &center)?;
     positive(|| "a".into(), a)?;
     positive(|| "b".into(), b)?;
     at_least(|| "n".into(), n, 3, "points for a closed curve")?;
+    point_count("n", &[n])?;
     let points = (0..n)
         .map(|k| {
             let theta = 2.0 * PI * k as f64 / n as f64;
             [center[0] + a * theta.cos(), center[1] + b * theta.sin()]
         })
         .collect();
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::ClosedCurve,
-    })
+    }
+    .checked()
 }
 
 /// The circle of radius `r`: [`ellipse`]`(center, r, r, n)`, a regular `n`-gon with
@@ -42,7 +44,7 @@ pub fn circle(center: [f64; 2], r: f64, n: usize) -> Result<Shape<2>, StructureE
 /// equally spaced points from `start` to `end`, both included exactly, spacing
 /// `|end - start| / (n - 1)`.
 ///
-/// Errors: `n < 2`, non-finite end points, `start == end`.
+/// Errors: `n < 2` or above [`super::MAX_POINTS`], non-finite end points, `start == end`.
 pub fn segment<const D: usize>(
     start: [f64; D],
     end: [f64; D],
@@ -51,6 +53,7 @@ pub fn segment<const D: usize>(
     finite_point("start", &start)?;
     finite_point("end", &end)?;
     at_least(|| "n".into(), n, 2, "points for an open curve")?;
+    point_count("n", &[n])?;
     let length = crate::vector::norm(&crate::vector::sub(&end, &start));
     positive(|| "|end - start|".into(), length)?;
     let points = (0..n)
@@ -59,8 +62,9 @@ pub fn segment<const D: usize>(
             std::array::from_fn(|d| (1.0 - s) * start[d] + s * end[d])
         })
         .collect();
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::OpenCurve,
-    })
+    }
+    .checked()
 }

@@ -50,13 +50,14 @@ pub fn ellipsoid(
         .iter()
         .map(|p| std::array::from_fn(|d| center[d] + radii[d] * p[d]))
         .collect();
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::Surface {
             triangles,
             closed: true,
         },
-    })
+    }
+    .checked()
 }
 
 fn normalized(p: [f64; 3]) -> [f64; 3] {

@@ -1,6 +1,6 @@
 //! Structured lattices of points (solid regions).
 
-use super::{Shape, finite_point};
+use super::{Shape, finite_point, point_count};
 use crate::error::{at_least, positive};
 use crate::{StructureError, Topology};
 
@@ -9,7 +9,7 @@ use crate::{StructureError, Topology};
 /// `(i0 dims[1] + i1) dims[2] + i2` in 3D). Its topology is [`Topology::Volume`] with the
 /// dimensions padded by 1 to three axes; its edges link axis neighbours.
 ///
-/// Errors: non-finite `origin`, spacings not finite and > 0, a dimension of 0, `D > 3`.
+/// Errors: non-finite `origin`, spacings not finite and > 0, a dimension of 0, more than [`super::MAX_POINTS`] points, `D > 3`.
 pub fn lattice<const D: usize>(
     origin: [f64; D],
     spacing: [f64; D],
@@ -28,7 +28,7 @@ pub fn lattice<const D: usize>(
         });
     }
     let dims3: [usize; 3] = std::array::from_fn(|d| if d < D { dims[d] } else { 1 });
-    let total = dims3[0] * dims3[1] * dims3[2];
+    let total = point_count("dims", &dims3)?;
     let mut points = Vec::with_capacity(total);
     for p in 0..total {
         let idx = [
@@ -40,8 +40,9 @@ pub fn lattice<const D: usize>(
             origin[d] + idx[d] as f64 * spacing[d]
         }));
     }
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::Volume { dims: dims3 },
-    })
+    }
+    .checked()
 }

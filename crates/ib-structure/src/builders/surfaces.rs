@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use super::{Shape, finite_point};
+use super::{Shape, finite_point, point_count};
 use crate::error::{at_least, positive};
 use crate::vector::{cross, dot, norm};
 use crate::{StructureError, Topology};
@@ -26,7 +26,7 @@ fn quad(triangles: &mut Vec<[usize; 3]>, a: usize, b: usize, c: usize, d: usize)
 /// rings are open. Triangles have outward normals (away from the axis).
 ///
 /// Errors: non-finite `base`, a zero or non-finite `direction`, `radius` or `length` not
-/// finite and > 0, `n_around < 3`, `n_along < 2`.
+/// finite and > 0, `n_around < 3`, `n_along < 2`, more than [`super::MAX_POINTS`] points.
 pub fn tube(
     base: [f64; 3],
     direction: [f64; 3],
@@ -42,6 +42,7 @@ pub fn tube(
     positive(|| "length".into(), length)?;
     at_least(|| "n_around".into(), n_around, 3, "points around")?;
     at_least(|| "n_along".into(), n_along, 2, "rings along the axis")?;
+    point_count("n_around * n_along", &[n_around, n_along])?;
     let e = direction.map(|v| v / norm(&direction));
     let mut axis = 0;
     for d in 1..3 {
@@ -80,13 +81,14 @@ pub fn tube(
             );
         }
     }
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::Surface {
             triangles,
             closed: false,
         },
-    })
+    }
+    .checked()
 }
 
 /// The flat parallelogram `origin + s e1 + u e2`, `s, u` in `[0, 1]`, sampled on an
@@ -99,7 +101,7 @@ pub fn tube(
 /// Each grid cell is split into two triangles whose normals point along `e1 x e2` (in 2D:
 /// counterclockwise when `e1, e2` is a right-handed pair).
 ///
-/// Errors: non-finite parameters, `e1` and `e2` parallel (or zero), `n1 < 2` or `n2 < 2`.
+/// Errors: non-finite parameters, `e1` and `e2` parallel (or zero), `n1 < 2` or `n2 < 2`, more than [`super::MAX_POINTS`] points.
 pub fn sheet<const D: usize>(
     origin: [f64; D],
     e1: [f64; D],
@@ -112,6 +114,7 @@ pub fn sheet<const D: usize>(
     finite_point("e2", &e2)?;
     at_least(|| "n1".into(), n1, 2, "points along e1")?;
     at_least(|| "n2".into(), n2, 2, "points along e2")?;
+    point_count("n1 * n2", &[n1, n2])?;
     // Gram determinant |e1|^2 |e2|^2 - (e1.e2)^2 = |e1 x e2|^2.
     let gram = dot(&e1, &e1) * dot(&e2, &e2) - dot(&e1, &e2).powi(2);
     if gram.is_nan() || gram <= 1e-14 * dot(&e1, &e1) * dot(&e2, &e2) {
@@ -142,11 +145,12 @@ pub fn sheet<const D: usize>(
             );
         }
     }
-    Ok(Shape {
+    Shape {
         points,
         topology: Topology::Surface {
             triangles,
             closed: false,
         },
-    })
+    }
+    .checked()
 }
