@@ -547,7 +547,38 @@ fn a_heart_far_finer_than_the_grid_is_refused_before_it_is_built() {
     let text = &cases.iter().find(|(n, _)| n == "heart_left.ron").unwrap().1;
     let fine = text.replacen("heart: (", "heart: (\n        spacing: 1e-4,", 1);
     let e = load_and_plan(fine, "heart.ron").unwrap_err();
+    // Refused by the point-count estimate (or by the resolution rule h/8 <= spacing).
+    assert!(
+        e.contains("heart.spacing") && (e.contains("h/8") || e.contains("16777216")),
+        "{e}"
+    );
+    // The resolution rule on its own: a spacing just below h/8 = 0.03125.
+    let fine = text.replacen("heart: (", "heart: (\n        spacing: 0.03,", 1);
+    let e = load_and_plan(fine, "heart.ron").unwrap_err();
     assert!(e.contains("heart.spacing") && e.contains("h/8"), "{e}");
+}
+
+#[test]
+fn a_heart_in_a_domain_far_too_small_is_refused_before_it_is_built() {
+    let cases = shipped();
+    let text = &cases.iter().find(|(n, _)| n == "heart_left.ron").unwrap().1;
+    let tiny = text.replacen(
+        "upper: [16.0, 16.0, 16.0]",
+        "upper: [0.016, 0.016, 0.016]",
+        1,
+    );
+    assert_ne!(&tiny, text);
+    let start = std::time::Instant::now();
+    let e = load_and_plan(tiny, "heart.ron").unwrap_err();
+    assert!(
+        start.elapsed() < Duration::from_secs(5),
+        "took {:?}",
+        start.elapsed()
+    );
+    assert!(
+        e.contains("heart.spacing") && e.contains("points") && e.contains("16777216"),
+        "{e}"
+    );
 }
 
 #[test]

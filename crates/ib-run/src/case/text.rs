@@ -218,9 +218,13 @@ pub(crate) fn find_ident(text: &str, key: &str, from: usize, skip: usize) -> Opt
         .map(|t| t.start)
 }
 
-/// Line and column (1-based, the column in characters) of byte offset `at`.
+/// Line and column (1-based, the column in characters) of byte offset `at` (clamped to the
+/// text and to the start of the character it falls in).
 pub(crate) fn line_col(text: &str, at: usize) -> (usize, usize) {
-    let at = at.min(text.len());
+    let mut at = at.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
+    }
     let before = &text[..at];
     let line = before.matches('\n').count() + 1;
     let col = before[before.rfind('\n').map_or(0, |i| i + 1)..]
@@ -278,7 +282,12 @@ mod tests {
             let _ = field_path(text, text.len());
             let _ = first_non_finite(text);
         }
-        assert_eq!(line_col("ab\ncé\nd", 5), (2, 3));
-        assert_eq!(offset_of("ab\ncé\nd", 2, 3), 5);
+        assert_eq!(line_col("ab\ncé\nd", 6), (2, 3));
+        assert_eq!(
+            line_col("ab\ncé\nd", 5),
+            (2, 2),
+            "inside a character: its start"
+        );
+        assert_eq!(offset_of("ab\ncé\nd", 2, 3), 6);
     }
 }

@@ -83,6 +83,20 @@ pub fn validate_points(case: &Case) -> Result<(), Problem> {
             ));
         }
     }
+    if let Some(n) = heart_points(case) {
+        total = total.saturating_add(n);
+        if total > MAX_POINTS {
+            return Err(problem(
+                "heart.spacing".into(),
+                "heart",
+                format!(
+                    "the heart at spacing {} would have about {n} points, which makes more Lagrangian points in all than the {MAX_POINTS} allowed: at most {MAX_POINTS} (its size is fixed by `heart.params`, in the case's length unit: enlarge the spacing, or the grid spacing h = {})",
+                    crate::heart::params(case.heart.as_ref().unwrap(), case).spacing,
+                    case.h()
+                ),
+            ));
+        }
+    }
     let end = case.time.end_time.get();
     for (i, t) in case.tracers.iter().enumerate() {
         let markers = match t {
@@ -127,4 +141,35 @@ pub fn validate_points(case: &Case) -> Result<(), Problem> {
         }
     }
     Ok(())
+}
+
+/// About how many points the case's heart has, estimated before it is built (a heart whose
+/// spacing is tiny against its size, in a domain far too small for it, would otherwise fill
+/// the memory while it is built): the heart built at the coarsest spacing `spacing 2^m` its
+/// features allow, its point count scaled by `4^m` (its parts are surfaces). `None` without
+/// a heart or when its parameters are refused (the heart checks report that).
+fn heart_points(case: &Case) -> Option<usize> {
+    if case.dimension() != 3 {
+        return None;
+    }
+    let mut coarse = crate::heart::params(case.heart.as_ref()?, case);
+    coarse.validate().ok()?;
+    let mut factor = 1.0f64;
+    for _ in 0..64 {
+        let mut q = coarse;
+        q.spacing *= 2.0;
+        if q.validate().is_err() {
+            break;
+        }
+        coarse = q;
+        factor *= 2.0;
+    }
+    let heart = ib_structure::builders::left_heart(&coarse).ok()?;
+    let n0: usize = heart.parts().iter().map(|p| p.structure.len()).sum();
+    let n = n0 as f64 * factor * factor;
+    Some(if n >= usize::MAX as f64 {
+        usize::MAX
+    } else {
+        n as usize
+    })
 }
