@@ -140,7 +140,13 @@ fn a_grid_too_small_for_the_kernel_is_refused() {
 
 #[test]
 fn a_structure_point_outside_the_domain_is_refused() {
-    let e = refused(&SMALL.replace("center: [0.5, 0.5]", "center: [0.9, 0.5]"));
+    // Along a bounded axis (along a periodic one the membrane may straddle the boundary).
+    let walls = SMALL.replace(
+        "upper: [1.0, 1.0])",
+        "upper: [1.0, 1.0], boundary: [Walls(NoSlip), Walls(NoSlip)])",
+    );
+    assert_ne!(walls, SMALL);
+    let e = refused(&walls.replace("center: [0.5, 0.5]", "center: [0.9, 0.5]"));
     assert!(
         e.contains("structures[0]") && e.contains("outside the domain"),
         "{e}"

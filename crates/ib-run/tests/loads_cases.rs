@@ -123,8 +123,9 @@ fn bad_loads_are_refused_with_the_field_the_value_and_the_line() {
         (
             r#"gauges: [(name: "lv", position: [0.5, 0.5, 0.5]),
                (name: "rv", position: [0.2, 1.5, 0.5])],"#,
-            "gauges[1].position",
-            "[0.2, 1.5, 0.5] lies outside the domain",
+            // Accepted: on the periodic axis y = 1.5 is the periodic image of y = 0.5.
+            "",
+            "",
         ),
         (
             r#"gauges: [(name: "left ventricle", position: [0.5, 0.5, 0.5])],"#,
@@ -202,8 +203,19 @@ fn bad_loads_are_refused_with_the_field_the_value_and_the_line() {
             }
         }
     }
-    // The line of the second gauge's position: the base has LOADS on line 9.
-    let e = with(cases[1].0).unwrap_err();
+    // The line of the second gauge's position (refused with a wall along y): the base has
+    // LOADS on line 9.
+    let walls = BASE.replace(
+        "upper: [1.0, 1.0, 1.0])",
+        "upper: [1.0, 1.0, 1.0], boundary: [Periodic, Walls(NoSlip), Periodic])",
+    );
+    let e = parse(&walls.replace("LOADS", cases[1].0), Path::new("loads.ron"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("gauges[1].position") && e.contains("outside the domain"),
+        "{e}"
+    );
     assert!(e.starts_with("loads.ron:10:29:"), "{e}");
 }
 
