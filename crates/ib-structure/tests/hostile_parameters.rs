@@ -124,7 +124,7 @@ proptest! {
         n3 in count(), e1 in point::<3>(), e2 in point::<3>(), k in real(), bad in point::<3>(),
     ) {
         // Refinement 8 and more make 655 362 points or more: only their refusal is cheap.
-        if refinement < 5 || refinement > builders::MAX_REFINEMENT {
+        if !(5..=builders::MAX_REFINEMENT).contains(&refinement) {
             answer(builders::ellipsoid(c, radii, refinement), k, bad);
             answer(builders::sphere(c, r, refinement), k, bad);
         }
