@@ -13,21 +13,15 @@ use ib_delta::{
 };
 use ib_grid::{Boundary, CellField, FaceVector, Grid, Side};
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
+
+#[path = "../../../tests/support/proptest_config.rs"]
+mod proptest_config;
 
 /// Cases per proptest.
 const CASES: u32 = 3000;
 
 fn config() -> ProptestConfig {
-    ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(CASES),
-        rng_seed: RngSeed::Fixed(0xde_17a),
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
+    proptest_config::config(CASES, 0xde_17a)
 }
 
 /// A grid coordinate (in cells from the origin) that is often hostile.

@@ -10,21 +10,15 @@ use ib_ns::{
     Advection, FluidParams, FluidSolver, FluidState, Forcing, MultigridSolver, PeriodicFftSolver,
 };
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
+
+#[path = "../../../tests/support/proptest_config.rs"]
+mod proptest_config;
 
 /// Cases per proptest.
 const CASES: u32 = 400;
 
 fn config() -> ProptestConfig {
-    ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(CASES),
-        rng_seed: RngSeed::Fixed(0xf1_0d),
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
+    proptest_config::config(CASES, 0xf1_0d)
 }
 
 /// A real number that is often hostile.

@@ -10,6 +10,9 @@
 use ib_run::case::{CaseError, parse};
 use ib_run::{Plan, build};
 use proptest::prelude::*;
+
+#[path = "../../../tests/support/proptest_config.rs"]
+mod proptest_config;
 use proptest::sample::Index;
 use proptest::test_runner::{FileFailurePersistence, RngSeed};
 use std::path::{Path, PathBuf};
@@ -20,10 +23,7 @@ use std::time::Duration;
 const MUTATIONS: u32 = 1000;
 /// `MUTATIONS`, or `PROPTEST_CASES` from the environment for a longer run.
 fn cases() -> u32 {
-    std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(MUTATIONS)
+    proptest_config::cases_or_env(MUTATIONS)
 }
 
 /// Accepted cases with at most this many cells are also built and take one step.

@@ -9,21 +9,15 @@
 use ib_structure::builders::{self, MAX_POINTS, Shape};
 use ib_structure::{RestLength, Springs, Structure, StructureError};
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
+
+#[path = "../../../tests/support/proptest_config.rs"]
+mod proptest_config;
 
 /// Cases per proptest.
 const CASES: u32 = 2000;
 
 fn config() -> ProptestConfig {
-    ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES")
-            .ok()
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(CASES),
-        rng_seed: RngSeed::Fixed(0x57_2c),
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
+    proptest_config::config(CASES, 0x57_2c)
 }
 
 /// A real number that is often hostile.

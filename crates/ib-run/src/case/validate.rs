@@ -32,6 +32,18 @@ pub(crate) fn problem(field: String, key: &'static str, message: String) -> Prob
 }
 
 /// Checks the case; returns the first problem found.
+/// The problem builder of `structures[i]`: `at(field, key, message)` names
+/// `structures[i].field` and anchors the message at the entry's name.
+pub(super) fn structure_problem(i: usize) -> impl Fn(&str, &'static str, String) -> Problem {
+    move |field, key, message| Problem {
+        field: format!("structures[{i}].{field}"),
+        key,
+        anchor: Some(("name", i)),
+        section: Some("structures"),
+        message,
+    }
+}
+
 pub fn validate(case: &Case) -> Result<(), Problem> {
     let d = case.grid.cells.len();
     if d != 2 && d != 3 {
@@ -156,13 +168,7 @@ pub fn validate(case: &Case) -> Result<(), Problem> {
     super::validate_heart::validate_heart(case, d)?;
     let mut names = super::validate_heart::reserved(case).0;
     for (i, s) in case.structures.iter().enumerate() {
-        let at = |field: &str, key: &'static str, message: String| Problem {
-            field: format!("structures[{i}].{field}"),
-            key,
-            anchor: Some(("name", i)),
-            section: Some("structures"),
-            message,
-        };
+        let at = structure_problem(i);
         if s.name.is_empty()
             || !s
                 .name

@@ -4,7 +4,7 @@
 //! size and the limit, instead of exhausting the memory or running for years.
 
 use super::schema::{Case, ShapeSpec, TracerSpec};
-use super::validate::{Problem, problem, shape_point_count};
+use super::validate::{Problem, problem, shape_point_count, structure_problem};
 use ib_structure::builders::MAX_REFINEMENT;
 
 /// Most cells a grid may have: `2^27 = 512^3`.
@@ -52,13 +52,7 @@ pub fn validate_steps(case: &Case) -> Result<(), Problem> {
 pub fn validate_points(case: &Case) -> Result<(), Problem> {
     let mut total = 0usize;
     for (i, s) in case.structures.iter().enumerate() {
-        let at = |field: &str, key: &'static str, message: String| Problem {
-            field: format!("structures[{i}].{field}"),
-            key,
-            anchor: Some(("name", i)),
-            section: Some("structures"),
-            message,
-        };
+        let at = structure_problem(i);
         if let ShapeSpec::Ellipsoid { refinement, .. } | ShapeSpec::Sphere { refinement, .. } =
             &s.shape
             && *refinement > MAX_REFINEMENT
