@@ -14,7 +14,12 @@
 //! ```
 //!
 //! Every file is written atomically. A step that fails (a non-finite value, a solver error)
-//! stops the run with the error; what was written before it stays as it was.
+//! stops the run with the error; what was written before it stays as it was. After every
+//! step the blow-up watch ([`crate::blowup`]) checks the CFL number and the elastic energy;
+//! an instability (or a non-finite value, or a point leaving the domain) stops the run with
+//! [`RunError::Unstable`] before the bad step's outputs, and `DIR/checkpoint.ibck` then
+//! holds the state of the last good output (kept in memory at each output; a later periodic
+//! checkpoint on disk is kept instead).
 //!
 //! With [`RunOptions::checkpoint_every`] the driver writes `DIR/checkpoint.ibck` after every
 //! `N`-th step (after that step's outputs) and after the last one. [`RunOptions::stop`] is
@@ -25,6 +30,7 @@
 //! its entries up to the checkpoint's time, and the time loop goes on from the checkpoint's
 //! step, so the outputs and the final state are those of an uninterrupted run, bit for bit.
 
+use crate::blowup::{Instability, Watch};
 use crate::build::{BuildError, build};
 use crate::case::Case;
 use crate::checkpoint::{CHECKPOINT_FILE, Checkpoint, CheckpointError};
@@ -45,7 +51,7 @@ use thiserror::Error;
 
 mod restart;
 
-use restart::{restore, write_checkpoint};
+use restart::{capture, restore, write_checkpoint};
 
 /// Options of a run that are not part of the case.
 #[derive(Clone, Debug)]
@@ -125,6 +131,18 @@ pub enum RunError {
         source: StepError,
         /// Step of the last output written.
         last_output: usize,
+    },
+    /// The run became unstable (see [`crate::blowup`]): the outputs up to the last good one
+    /// stay, and the checkpoint holds the state of the last good output (or a later periodic
+    /// checkpoint).
+    #[error("{instability}; the last good output is from step {last_output}, its state is in {}", checkpoint.display())]
+    Unstable {
+        /// What was seen, the likely cause, the measured values and the suggested dt.
+        instability: Box<Instability>,
+        /// Step of the last output written.
+        last_output: usize,
+        /// The checkpoint of the last good state.
+        checkpoint: PathBuf,
     },
     /// Writing output failed.
     #[error("writing {path}: {source}")]
@@ -287,6 +305,9 @@ fn drive<const D: usize>(
     let mut checkpointed = resume_from.then_some(first_step);
     let vtk_due = |k: usize| k % plan.vtk_interval == 0 || k == plan.steps;
     let row_due = |k: usize| k % plan.output_interval == 0 || vtk_due(k);
+    let mut watch = Watch::new(&sim);
+    // The state of the last good output, written as the checkpoint if the run blows up.
+    let mut last_good = (out.last_step, capture(&sim, &out.csv, every));
     let start = Instant::now();
     loop {
         // Checked after the last step too: a stop request always leaves a checkpoint.
@@ -309,18 +330,26 @@ fn drive<const D: usize>(
         let next = sim.step_index() + 1;
         sim.set_pressure_output(row_due(next));
         if let Err(source) = sim.step() {
-            return Err(RunError::Step {
-                step: sim.step_index() + 1,
-                t,
-                source,
-                last_output: out.last_step,
+            let step = sim.step_index() + 1;
+            return Err(match watch.diagnose_error(step, t + sim.dt(), &source) {
+                Some(i) => unstable(i, &out, &last_good, checkpointed, &ckpt_path)?,
+                None => RunError::Step {
+                    step,
+                    t,
+                    source,
+                    last_output: out.last_step,
+                },
             });
+        }
+        if let Some(i) = watch.observe(&sim) {
+            return Err(unstable(i, &out, &last_good, checkpointed, &ckpt_path)?);
         }
         obs.stepped(sim.step_index(), sim.time());
         each(&sim);
         let k = sim.step_index();
         if row_due(k) {
             out.write(&sim, vtk_due(k))?;
+            last_good = (k, capture(&sim, &out.csv, every));
         }
         if every.is_some_and(|n| k % n.get() == 0 || k == plan.steps) {
             write_checkpoint(&sim, &out.csv, every, &ckpt_path)?;
@@ -339,6 +368,26 @@ fn drive<const D: usize>(
         wall_s,
         out_dir: dir.clone(),
         last,
+    })
+}
+
+/// The error of an unstable run, after writing the checkpoint of the last good output
+/// `last_good` (unless the one on disk, of step `checkpointed`, is as recent).
+fn unstable(
+    instability: Instability,
+    out: &Outputs,
+    last_good: &(usize, Checkpoint),
+    checkpointed: Option<usize>,
+    ckpt_path: &Path,
+) -> Result<RunError, RunError> {
+    tracing::error!("{instability}");
+    if checkpointed.is_none_or(|k| k < last_good.0) {
+        last_good.1.write(ckpt_path).map_err(io_err(ckpt_path))?;
+    }
+    Ok(RunError::Unstable {
+        instability: Box::new(instability),
+        last_output: out.last_step,
+        checkpoint: ckpt_path.to_path_buf(),
     })
 }
 

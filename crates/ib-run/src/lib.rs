@@ -18,6 +18,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+pub mod blowup;
 mod build;
 mod build_loads;
 pub mod case;

@@ -2,7 +2,7 @@
 //! growth of a membrane around a source, and a blow-up that stops with a diagnosis.
 
 use ib_run::case::parse;
-use ib_run::{RunError, RunOptions, Silent, StepError, build, run_case};
+use ib_run::{RunError, RunOptions, Silent, build, run_case};
 use std::path::Path;
 
 fn case(text: &str) -> ib_run::case::Case {
@@ -106,21 +106,16 @@ fn a_blow_up_stops_the_run_and_keeps_the_last_good_output() {
     );
     let dir = tempfile::tempdir().unwrap();
     let err = run_case(&c, &RunOptions::new(dir.path().to_path_buf()), &mut Silent).unwrap_err();
-    let RunError::Step {
-        step,
+    // The blow-up watch (`ib_run::blowup`) sees it before the values stop being finite.
+    let RunError::Unstable {
+        instability,
         last_output,
-        source,
         ..
     } = &err
     else {
-        panic!("expected a step error, got {err}");
+        panic!("expected an instability, got {err}");
     };
-    assert!(matches!(
-        source,
-        StepError::NonFinitePoint { .. }
-            | StepError::NonFiniteVelocity { .. }
-            | StepError::Fluid(_)
-    ));
+    let step = &instability.step;
     assert!(*last_output < *step && *last_output % 10 == 0);
     let (_, rows) = ib_run::output::read_csv(&dir.path().join("diagnostics.csv")).unwrap();
     assert_eq!(rows.last().unwrap()[0] as usize, *last_output);

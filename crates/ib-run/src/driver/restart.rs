@@ -12,7 +12,7 @@ use std::path::Path;
 
 /// The checkpoint of a run: the simulation's state, then the driver's (the checkpoint
 /// interval and the diagnostics rows written so far).
-fn capture<const D: usize>(
+pub(super) fn capture<const D: usize>(
     sim: &Simulation<D>,
     csv: &DiagnosticsCsv,
     every: Option<NonZeroUsize>,
