@@ -4,8 +4,8 @@
 //! the membrane at 64^2 stays stable over many steps with bounded energy and a small area
 //! drift.
 //!
-//! The full long run (10^5 steps at 64^2) is `#[ignore]`d:
-//! `cargo test -p ib-run --release --test blowup -- --ignored --nocapture`.
+//! The full long run (10^5 steps at 64^2, ~45 s in release) runs with the rest; its numbers
+//! print with `cargo test -p ib-run --release --test blowup -- --nocapture`.
 
 use ib_run::blowup::{Cause, Trigger};
 use ib_run::case::{Case, parse};
@@ -184,7 +184,6 @@ fn the_membrane_at_64_squared_stays_stable_over_5000_steps() {
 }
 
 #[test]
-#[ignore = "the full long run, 10^5 steps"]
 fn the_membrane_at_64_squared_stays_stable_over_100000_steps() {
     // Measured (44 s in release): max E / E0 = 1, final E / E0 = 0.807, max |A - A0| / A0 =
     // 4.14e-3 (final -4.14e-3). Bounds: the measurement plus a fifth.
