@@ -4,9 +4,11 @@
 //! cargo xtask validate NAME [NAME...] [--quick]
 //! cargo xtask validate --all [--quick]
 //! cargo xtask validate --list
+//! cargo xtask bench [--quick]
 //! ```
 #![forbid(unsafe_code)]
 
+mod bench;
 mod plot;
 mod validate;
 
@@ -14,7 +16,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(about = "Validations of the ib workspace")]
+#[command(about = "Validations and benchmarks of the ib workspace")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -36,6 +38,12 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// The work–precision report and step-time scaling; writes target/bench/ and docs/BENCHMARKS.md.
+    Bench {
+        /// A tiny sweep (seconds) into target/bench/quick/; docs/ untouched.
+        #[arg(long)]
+        quick: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -46,5 +54,6 @@ fn main() -> ExitCode {
             quick,
             list,
         } => validate::main(&names, all, quick, list),
+        Command::Bench { quick } => bench::main(quick),
     }
 }

@@ -1,5 +1,5 @@
-//! PNG pictures of validation results: vorticity maps with contours, marker clouds and line
-//! plots. A plain-data API: slices of `f64` and points `[x, y]`, no simulation types.
+//! PNG pictures of validation and benchmark results: vorticity maps with contours, marker
+//! clouds, line plots and log–log panels. A plain-data API: slices of `f64` and points `[x, y]`, no simulation types.
 //!
 //! Pictures of a physical domain keep its aspect ratio, with the long side
 //! [`LONG_SIDE_PX`] pixels, `y` pointing up. Text (tick labels, axis labels, legends) needs a
@@ -11,10 +11,12 @@ pub mod contour;
 mod field;
 pub mod font;
 mod line;
+mod loglog;
 mod png;
 
 pub use field::{markers_png, vorticity_png};
 pub use line::line_plot_png;
+pub use loglog::{Mark, Panel, loglog_png};
 
 /// The long side of a picture of a physical domain, in pixels.
 pub const LONG_SIDE_PX: u32 = 850;

@@ -7,13 +7,13 @@ mod falling_disk;
 mod filament;
 mod flag;
 mod heart;
-mod membrane;
+pub(crate) mod membrane;
 mod metric;
 mod oscillation;
-mod pressurized_circle;
+pub(crate) mod pressurized_circle;
 mod sphere;
-mod taylor_green;
-mod util;
+pub(crate) mod taylor_green;
+pub(crate) mod util;
 
 pub use metric::{Check, Metric};
 

@@ -3,36 +3,48 @@
 
 use super::util::{face_l2_error, fitted_order, load_case, positive, run_to_end};
 use super::{Check, Metric};
+use ib::run::Simulation;
+use ib::run::case::Case;
 use std::path::Path;
+
+/// The shipped case `base` on `n^D` cells with the time step `dt_scale` times the shipped one
+/// scaled by h (dt ~ h: the CFL number of the shipped case), run to `end`, without output.
+pub(crate) fn case_at<const D: usize>(base: &Case, n: usize, dt_scale: f64, end: f64) -> Case {
+    let n0 = base.grid.cells[0] as f64;
+    let mut case = base.clone();
+    case.grid.cells = vec![n; D];
+    case.time.dt = positive(dt_scale * base.time.dt.get() * n0 / n as f64);
+    case.time.end_time = positive(end);
+    case.output.vtk = false;
+    case
+}
+
+/// Discrete L2 velocity error of `sim` against the exact solution of `case` at its time.
+pub(crate) fn velocity_error<const D: usize>(case: &Case, sim: &Simulation<D>) -> f64 {
+    let nu = case.fluid.viscosity.get() / case.fluid.density.get();
+    let (rho, t) = (case.fluid.density.get(), sim.time());
+    let init = &case.initial_velocity;
+    face_l2_error(sim.grid(), &sim.fluid().u, |x| {
+        ib::run::exact_velocity(init, nu, rho, x, t).expect("a flow with an exact solution")
+    })
+}
 
 fn run<const D: usize>(name: &str, grids: &[usize], quick: bool) -> anyhow::Result<Vec<Metric>> {
     let base = load_case(name)?;
-    let n0 = base.grid.cells[0] as f64;
-    let dt0 = base.time.dt.get();
     let end = if quick { 0.5 } else { base.time.end_time.get() };
     let (mut hs, mut errs) = (Vec::new(), Vec::new());
     let mut metrics = Vec::new();
     for &n in grids {
-        let mut case = base.clone();
-        case.grid.cells = vec![n; D];
-        case.time.dt = positive(dt0 * n0 / n as f64);
-        case.time.end_time = positive(end);
-        case.output.vtk = false;
+        let case = case_at::<D>(&base, n, 1.0, end);
         let sim = run_to_end::<D>(&case, |_| {})?;
-        let grid = sim.grid().clone();
-        let nu = case.fluid.viscosity.get() / case.fluid.density.get();
-        let (rho, t) = (case.fluid.density.get(), sim.time());
-        let init = &case.initial_velocity;
-        let err = face_l2_error(&grid, &sim.fluid().u, |x| {
-            ib::run::exact_velocity(init, nu, rho, x, t).expect("a flow with an exact solution")
-        });
+        let err = velocity_error(&case, &sim);
         metrics.push(Metric::new(
             &format!("velocity_l2_error_n{n}"),
             err,
             Check::Report,
-            format!("t = {t}, dt = {:.4e}", case.time.dt.get()),
+            format!("t = {}, dt = {:.4e}", sim.time(), case.time.dt.get()),
         ));
-        hs.push(grid.h());
+        hs.push(sim.grid().h());
         errs.push(err);
     }
     let order = fitted_order(&hs, &errs);

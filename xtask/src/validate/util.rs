@@ -103,6 +103,27 @@ pub fn refine_curve_case(case: &mut Case, factor: f64) {
     }
 }
 
+/// A 2D case with one closed curve under tension refined to `n^2` cells (points, stiffness
+/// and time step with it, see [`refine_curve_case`]), without VTK output.
+pub fn curve_case_at(base: &Case, n: usize) -> Case {
+    let mut case = base.clone();
+    refine_curve_case(&mut case, n as f64 / base.grid.cells[0] as f64);
+    case.output.vtk = false;
+    case
+}
+
+/// Half-widths `[(max x - min x) / 2, (max y - min y) / 2]` of a 2D point set.
+pub fn half_widths(x: &[[f64; 2]]) -> [f64; 2] {
+    std::array::from_fn(|d| {
+        let (lo, hi) = x
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                (l.min(p[d]), h.max(p[d]))
+            });
+        0.5 * (hi - lo)
+    })
+}
+
 /// Mean pressure inside `r < R - 3h` minus mean pressure outside `r > R + 3h` of a circle of
 /// centre `c` and radius `r` (the kernel smears the jump over about 4h).
 pub fn circle_pressure_jump(
