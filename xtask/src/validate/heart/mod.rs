@@ -43,9 +43,40 @@
 //!   anterior leaflet billows above the ring and the posterior one does not reach it.
 //! - Volume bookkeeping: the cavity and the ring meters agree to 0.48 mL (0.4% of the cavity).
 //!
-//! What remains: a mitral valve that seals (a coaptation geometry built in, or leaflets built
-//! closed like the aortic cusps), then the three-beat run; the cost of a 64^3 beat is ~22
-//! minutes at 0.078 s per step.
+//! Probes to 0.45 s (`ib run` on the case with `heart.params` overrides; `kick` the
+//! forward mitral volume by 0.16 s, `aortic fwd` the aortic volume from 0.2 s on,
+//! `mitral back` the mitral volume from 0.16 s on; branch `mitral` holds the closed mitral
+//! leaflets, whose `coaptation_gap` is in spacings, h/2):
+//!
+//! | grid, kernel | mitral, gap | aortic gap | muscle (stiffness factor, shortening) | kick | aortic 0–0.2 s | peak LV (aorta) | aortic fwd | mitral back |
+//! |---|---|---|---|---|---|---|---|---|
+//! | 64^3, IB4 | funnel | 1 | 2, 0.3 (defaults) | 6.4 mL | −1.4 mL | 57 (61) mmHg | 0.3 mL | −6.9 mL |
+//! | 48^3, IB4 | funnel | 4 | 5, 0.4 | 4.0 | −3.3 | 161 (67) | 2.8 | −24.7 |
+//! | 48^3, IB4 | closed, 3 | 1 | 5, 0.4 | 0.7 | −0.7 | 174 (65) | 0.7 | −5.3 |
+//! | 48^3, IB4 | closed, 4 | 4 | 5, 0.4 | 1.6 | −3.3 | 174 (65) | 3.5 | −10.6 |
+//! | 64^3, IB4 | closed, 4 | 4 | 5, 0.4 | 2.8 | −7.6 | 168 (67) | 9.8 (to 0.42 s) | −22.7 |
+//! | 48^3, IB3 | closed, 4 | 4 | 5, 0.4 | 2.4 | −7.4 | 152 (65) | 9.5 | −40.8 |
+//! | 48^3, IB3 | closed, 2 | 2 | 5, 0.4 | 0.8 | −3.2 | 164 (65) | 5.3 (to 0.34 s) | −8.7 |
+//!
+//! What this says:
+//! - The default muscle cannot eject: its isovolumic peak, 57 mmHg, is below the aortic
+//!   pressure. Stiffening it 5x at full activation with 40% shortening gives 152–177 mmHg.
+//! - No valve built here both opens and seals at these grids. Leaflets built closed with their
+//!   free edges h/2 apart stay glued shut: 174 mmHg in the ventricle pushes under 1 mL
+//!   through the aortic valve, and the closed mitral valve lets under 1 mL through in the
+//!   atrial kick. Points much closer than the kernel's support (4h wide for IB4) move with
+//!   nearly the same interpolated velocity, so a slit that narrow carries almost no flow. Wider gaps (2h), or the narrower
+//!   IB3 kernel, let the valves open a little, but then they leak when closed (−3 to −7 mL
+//!   through the aortic valve in 0.2 s of diastole). The open funnel opens well but does not
+//!   close.
+//! - The aortic ring has a radius of 4h at 64^3, 3h at 48^3. The resolved models this one
+//!   follows (Griffith 2012) put several times more cells across the valve.
+//!
+//! What remains: valves that open by moving far more than the kernel's support. Candidates:
+//! cusps built open against a sinus bulge of the aortic root (closed by the backflow getting
+//! behind them), a finer grid (96^3 or 128^3: 3.4x or 8x the cost per step), or a grid
+//! locally refined at the valves. Then the three-beat run. A 64^3 beat costs ~22 minutes at
+//! 0.078 s per step.
 
 mod metrics;
 mod pictures;
