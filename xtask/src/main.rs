@@ -4,10 +4,12 @@
 //! cargo xtask validate NAME [NAME...] [--quick]
 //! cargo xtask validate --all [--quick]
 //! cargo xtask validate --list
+//! cargo xtask stability [--quick]
 //! ```
 #![forbid(unsafe_code)]
 
 mod plot;
+mod stability;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -36,6 +38,13 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// The stability map (the `stability` validation): largest stable dt against stiffness
+    /// and grid, compared with the explicit elastic estimate.
+    Stability {
+        /// Grid 32 and two stiffnesses only (what CI runs).
+        #[arg(long)]
+        quick: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -46,5 +55,6 @@ fn main() -> ExitCode {
             quick,
             list,
         } => validate::main(&names, all, quick, list),
+        Command::Stability { quick } => validate::main(&["stability".into()], false, quick, false),
     }
 }

@@ -161,11 +161,7 @@ impl Watch {
             .iter()
             .map(|b| b.structure.stiffness_bound(sim.time()))
             .fold(0.0, f64::max);
-        let dt_elastic = if k > 0.0 {
-            (rho * grid.h().powi(D as i32) / k).sqrt()
-        } else {
-            f64::INFINITY
-        };
+        let dt_elastic = crate::stability::elastic_dt(rho, grid.h(), D, k);
         Self {
             cfl: [0.0; WINDOW + 1],
             energy: [0.0; WINDOW + 1],

@@ -253,7 +253,8 @@ fn inflow_of<const D: usize>(f: &crate::case::InflowSpec, grid: &Grid<D>) -> Inf
     }
 }
 
-fn build_structure<const D: usize>(
+/// Builds one structure of a case (its shape and force models; its mass is the caller's).
+pub(crate) fn build_structure<const D: usize>(
     s: &crate::case::StructureSpec,
 ) -> Result<Structure<D>, ib_structure::StructureError> {
     let shape: Shape<D> = match &s.shape {

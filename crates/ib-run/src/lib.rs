@@ -33,6 +33,7 @@ pub mod mass;
 pub mod output;
 pub mod plan;
 mod simulation;
+pub mod stability;
 pub mod tracers;
 
 pub use build::{BuildError, build};

@@ -6,6 +6,7 @@
 //! reads it every step, and so on. The plan is logged at the start of a run and printed by
 //! `ib run`.
 
+use crate::stability::DtCheck;
 use crate::case::{
     Case, ForceSpec, MassMethod, MeterSpec, SolverChoice, SourceLawSpec, SourceSpec,
     shape_point_count, sides, spreads_mass,
@@ -96,6 +97,8 @@ pub struct Plan {
     pub vtk: bool,
     /// Steps between VTK outputs.
     pub vtk_interval: usize,
+    /// The time step against the explicit elastic estimate (`None` without stiff structures).
+    pub time_step: Option<DtCheck>,
 }
 
 impl Plan {
@@ -108,7 +111,7 @@ impl Plan {
             .as_ref()
             .and_then(|spec| crate::heart::expand(spec, case, 0).ok());
         match heart {
-            None => Self::of(case, Vec::new()),
+            None => Self::of(case, Vec::new(), crate::stability::check_with_heart(case, &[])),
             Some(e) => {
                 let parts = e
                     .bodies
@@ -120,13 +123,14 @@ impl Plan {
                         mass: None,
                     })
                     .collect();
-                Self::of(&e.with_loads(case), parts)
+                let time_step = crate::stability::check_with_heart(case, &e.bodies);
+                Self::of(&e.with_loads(case), parts, time_step)
             }
         }
     }
 
     /// The plan of a case whose loads include the heart's, with the heart's parts.
-    fn of(case: &Case, heart_parts: Vec<StructurePlan>) -> Self {
+    fn of(case: &Case, heart_parts: Vec<StructurePlan>, time_step: Option<DtCheck>) -> Self {
         let mut structures: Vec<StructurePlan> = case
             .structures
             .iter()
@@ -235,6 +239,7 @@ impl Plan {
                 .vtk_interval
                 .unwrap_or(case.output.interval)
                 .max(1),
+            time_step,
         }
     }
 
@@ -398,6 +403,15 @@ impl fmt::Display for Plan {
                     "on the excess mass, its net weight balanced by a uniform mean pressure gradient (periodic domain)",
             }
         )?;
+        match &self.time_step {
+            None => writeln!(f, "  time step      no stiff structure: no elastic limit")?,
+            Some(c) => {
+                writeln!(f, "  time step      {c}")?;
+                if let Some(w) = c.warning() {
+                    writeln!(f, "  WARNING        {w}")?;
+                }
+            }
+        }
         write!(
             f,
             "  steps          {} (output every {}, VTK {})",

@@ -1,7 +1,9 @@
-//! Line plots (the tip trajectory): axes, ticks, grid, series, optional text.
+//! Line plots (the tip trajectory, the stability map): linear or log axes, ticks, grid,
+//! solid and dashed series, optional text.
 
 use super::Series;
 use super::canvas::{Canvas, draw_err};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
@@ -50,62 +52,144 @@ fn ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
     (values, (-step.log10().floor()).max(0.0) as usize)
 }
 
+/// How an axis maps values to positions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scale {
+    /// Equal steps for equal differences.
+    Linear,
+    /// Equal steps for equal ratios (base 10); values `<= 0` are left out.
+    Log,
+}
+
+impl Scale {
+    /// The plotted coordinate of `v` (non-finite if `v` cannot be shown).
+    fn coord(self, v: f64) -> f64 {
+        match self {
+            Scale::Linear => v,
+            Scale::Log if v > 0.0 => v.log10(),
+            Scale::Log => f64::NAN,
+        }
+    }
+
+    /// Ticks inside the coordinate range `lo..=hi`: their coordinates and labels.
+    fn ticks(self, lo: f64, hi: f64) -> Vec<(f64, String)> {
+        match self {
+            Scale::Linear => {
+                let (v, d) = ticks(lo, hi);
+                v.into_iter().map(|x| (x, format!("{x:.d$}"))).collect()
+            }
+            Scale::Log => log_ticks(lo, hi),
+        }
+    }
+}
+
+/// Ticks of a log axis over the exponents `lo..=hi`: every decade, and 2 and 5 times each
+/// if fewer than three decades are inside; labels like `1e-3`, `5e-3`.
+fn log_ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
+    let decades = (lo.floor() as i32)..=(hi.ceil() as i32);
+    let mantissas: &[f64] = if hi - lo < 3.0 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0]
+    };
+    decades
+        .flat_map(|e| mantissas.iter().map(move |&m| (m, e)))
+        .map(|(m, e)| (m.log10() + f64::from(e), format!("{m}e{e}")))
+        .filter(|(c, _)| *c >= lo - 1e-12 && *c <= hi + 1e-12)
+        .collect()
+}
+
+/// How a plot is drawn: the axis scales and the dashed series (each in the colour of the
+/// solid series of the same index, in the legend only if named).
+#[derive(Clone, Copy, Debug)]
+struct Layout<'a> {
+    scales: [Scale; 2],
+    dashed: &'a [Series<'a>],
+}
+
 /// Draws the plot; text only if `text` (then a font must be registered).
-fn line_canvas(series: &[Series], labels: [&str; 3], text: bool) -> anyhow::Result<Canvas> {
-    for s in series {
+fn line_canvas(
+    series: &[Series],
+    layout: Layout,
+    labels: [&str; 3],
+    text: bool,
+) -> anyhow::Result<Canvas> {
+    let all = || series.iter().chain(layout.dashed);
+    for s in all() {
         anyhow::ensure!(
             s.x.len() == s.y.len(),
             "series {}: x and y differ in length",
             s.name
         );
     }
-    let (xlo, xhi) = range(series.iter().flat_map(|s| s.x));
-    let (ylo, yhi) = range(series.iter().flat_map(|s| s.y));
+    let [sx, sy] = layout.scales;
+    let xs: Vec<f64> = all().flat_map(|s| s.x).map(|&v| sx.coord(v)).collect();
+    let ys: Vec<f64> = all().flat_map(|s| s.y).map(|&v| sy.coord(v)).collect();
+    let (xlo, xhi) = range(xs.iter());
+    let (ylo, yhi) = range(ys.iter());
     let [l, t, r, b] = FRAME;
     let px = |x: f64| l + ((x - xlo) / (xhi - xlo) * f64::from(r - l)).round() as i32;
     let py = |y: f64| b - ((y - ylo) / (yhi - ylo) * f64::from(b - t)).round() as i32;
     let mut c = Canvas::new(SIZE.0, SIZE.1, [0.0; 2], [1.0; 2]);
     let area = c.area();
     let grey = RGBColor(225, 225, 225);
-    let (xt, xd) = ticks(xlo, xhi);
-    let (yt, yd) = ticks(ylo, yhi);
     let font = |size: f64, h, v| {
         TextStyle::from((super::font::FAMILY, size).into_font()).pos(Pos::new(h, v))
     };
     let line = |a, z, style: ShapeStyle| area.draw(&PathElement::new(vec![a, z], style));
-    for &x in &xt {
+    for (x, label) in sx.ticks(xlo, xhi) {
         line((px(x), t), (px(x), b), grey.into()).map_err(draw_err)?;
         line((px(x), b), (px(x), b + 6), BLACK.into()).map_err(draw_err)?;
         if text {
             let style = font(15.0, HPos::Center, VPos::Top);
-            area.draw_text(&format!("{x:.xd$}"), &style, (px(x), b + 9))
+            area.draw_text(&label, &style, (px(x), b + 9))
                 .map_err(draw_err)?;
         }
     }
-    for &y in &yt {
+    for (y, label) in sy.ticks(ylo, yhi) {
         line((l, py(y)), (r, py(y)), grey.into()).map_err(draw_err)?;
         line((l - 6, py(y)), (l, py(y)), BLACK.into()).map_err(draw_err)?;
         if text {
             let style = font(15.0, HPos::Right, VPos::Center);
-            area.draw_text(&format!("{y:.yd$}"), &style, (l - 9, py(y)))
+            area.draw_text(&label, &style, (l - 9, py(y)))
                 .map_err(draw_err)?;
         }
     }
-    for (k, s) in series.iter().enumerate() {
-        let style = PALETTE[k % PALETTE.len()].stroke_width(2);
+    let pieces = |s: &Series| {
         let points =
             s.x.iter()
                 .zip(s.y)
-                .map(|(&x, &y)| (x.is_finite() && y.is_finite()).then(|| (px(x), py(y))));
-        let pieces = points.collect::<Vec<_>>();
-        for piece in pieces.split(Option::is_none) {
-            let piece: Vec<_> = piece.iter().flatten().copied().collect();
-            area.draw(&PathElement::new(piece, style))
-                .map_err(draw_err)?;
+                .map(|(&x, &y)| (sx.coord(x), sy.coord(y)))
+                .map(|(x, y)| (x.is_finite() && y.is_finite()).then(|| (px(x), py(y))))
+                .collect::<Vec<_>>();
+        points
+            .split(Option::is_none)
+            .map(|p| p.iter().flatten().copied().collect::<Vec<_>>())
+            .collect::<Vec<_>>()
+    };
+    let mut legend = 0;
+    let solid = series.iter().map(|s| (s, false));
+    let dashed = layout.dashed.iter().map(|s| (s, true));
+    for (k, (s, dash)) in solid.enumerate().chain(dashed.enumerate()) {
+        let style = PALETTE[k % PALETTE.len()].stroke_width(2);
+        for piece in pieces(s) {
+            if dash {
+                area.draw(&DashedPathElement::new(piece, 8, 6, style))
+            } else {
+                area.draw(&PathElement::new(piece, style))
+            }
+            .map_err(draw_err)?;
         }
-        if text {
-            let y = t + 14 + 22 * k as i32;
-            line((r - 190, y), (r - 160, y), style).map_err(draw_err)?;
+        if text && !s.name.is_empty() {
+            let y = t + 14 + 22 * legend;
+            legend += 1;
+            let sample = [(r - 190, y), (r - 160, y)];
+            if dash {
+                area.draw(&DashedPathElement::new(sample, 8, 6, style))
+            } else {
+                area.draw(&PathElement::new(sample, style))
+            }
+            .map_err(draw_err)?;
             let label = font(15.0, HPos::Left, VPos::Center);
             area.draw_text(s.name, &label, (r - 152, y))
                 .map_err(draw_err)?;
@@ -152,7 +236,35 @@ pub fn line_plot_png(
     title: &str,
 ) -> anyhow::Result<()> {
     let text = super::font::found().is_some();
-    line_canvas(series, [x_label, y_label, title], text)?.save(path)
+    let layout = Layout {
+        scales: [Scale::Linear; 2],
+        dashed: &[],
+    };
+    line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
+}
+
+/// Writes the PNG `path` (800 x 500) as [`line_plot_png`] does, on log–log axes (ticks at
+/// decades, and at 2 and 5 times them over a short range; points with a coordinate `<= 0`
+/// are left out), with `dashed[k]` drawn dashed in the colour of `series[k]` (in the legend
+/// only if it is named).
+///
+/// # Errors
+///
+/// A series whose `x` and `y` differ in length, or a failed write.
+pub fn log_log_plot_png(
+    path: &Path,
+    series: &[Series],
+    dashed: &[Series],
+    x_label: &str,
+    y_label: &str,
+    title: &str,
+) -> anyhow::Result<()> {
+    let text = super::font::found().is_some();
+    let layout = Layout {
+        scales: [Scale::Log; 2],
+        dashed,
+    };
+    line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
 }
 
 #[cfg(test)]
@@ -177,6 +289,59 @@ mod tests {
     }
 
     #[test]
+    fn log_axes_tick_decades_and_place_points_by_ratio() {
+        let labels = |t: Vec<(f64, String)>| t.into_iter().map(|(_, l)| l).collect::<Vec<_>>();
+        assert_eq!(
+            labels(log_ticks(-3.2, -0.9)),
+            ["1e-3", "2e-3", "5e-3", "1e-2", "2e-2", "5e-2", "1e-1"]
+        );
+        assert_eq!(labels(log_ticks(-6.0, 1.0)).len(), 8);
+        assert!(Scale::Log.coord(0.0).is_nan() && Scale::Log.coord(-1.0).is_nan());
+        // y = x^(-1/2) over four decades is a straight line; the dashed twice it is drawn too.
+        let x: Vec<f64> = (0..=40).map(|k| 10f64.powf(f64::from(k) / 10.0)).collect();
+        let y: Vec<f64> = x.iter().map(|v| v.powf(-0.5)).collect();
+        let y2: Vec<f64> = y.iter().map(|v| 2.0 * v).collect();
+        let solid = [Series {
+            name: "a",
+            x: &x,
+            y: &y,
+        }];
+        let dashed = [Series {
+            name: "",
+            x: &x,
+            y: &y2,
+        }];
+        let layout = Layout {
+            scales: [Scale::Log; 2],
+            dashed: &dashed,
+        };
+        let c = line_canvas(&solid, layout, ["", "", ""], false).unwrap();
+        let xs: Vec<f64> = x.iter().map(|v| v.log10()).collect();
+        let ys: Vec<f64> = y.iter().chain(&y2).map(|v| v.log10()).collect();
+        let ((xlo, xhi), (ylo, yhi)) = (range(xs.iter()), range(ys.iter()));
+        let at = |lx: f64, ly: f64| {
+            let px = 80.0 + (lx - xlo) / (xhi - xlo) * 700.0;
+            let py = 440.0 - (ly - ylo) / (yhi - ylo) * 400.0;
+            (px.round() as u32, py.round() as u32)
+        };
+        // Midway in log x the solid line is at y = 10^-1.
+        let (px, py) = at(2.0, -1.0);
+        assert_eq!(c.get(px, py), [31, 119, 180]);
+        // The dashed line: some pixels of its colour near its path, fewer than a solid one has.
+        let hits = |shift: f64| {
+            (100..760)
+                .filter(|&px| {
+                    let lx = xlo + (f64::from(px) - 80.0) / 700.0 * (xhi - xlo);
+                    let (_, py) = at(lx, -0.5 * lx + shift);
+                    (py.saturating_sub(1)..=py + 1).any(|q| c.get(px, q) == [31, 119, 180])
+                })
+                .count()
+        };
+        let (full, dash) = (hits(0.0), hits(2f64.log10()));
+        assert!(full > 600 && dash > 200 && dash < full - 100, "{full} {dash}");
+    }
+
+    #[test]
     fn series_frame_and_text_are_drawn() {
         let x: Vec<f64> = (0..=100).map(|k| f64::from(k) * 0.1).collect();
         let y: Vec<f64> = x.iter().map(|t| t.sin()).collect();
@@ -186,7 +351,11 @@ mod tests {
             y: &y,
         }];
         let labels = ["time", "x tip", "Tip"];
-        let c = line_canvas(&s, labels, false).unwrap();
+        let linear = Layout {
+            scales: [Scale::Linear; 2],
+            dashed: &[],
+        };
+        let c = line_canvas(&s, linear, labels, false).unwrap();
         let ((xlo, xhi), (ylo, yhi)) = (range(x.iter()), range(y.iter()));
         for k in [10, 50, 90] {
             let px = 80.0 + (x[k] - xlo) / (xhi - xlo) * 700.0;
@@ -198,7 +367,7 @@ mod tests {
         assert!(white(&c), "no title without text");
         if super::super::font::found().is_some() {
             assert!(
-                !white(&line_canvas(&s, labels, true).unwrap()),
+                !white(&line_canvas(&s, linear, labels, true).unwrap()),
                 "title drawn"
             );
         }

@@ -14,7 +14,7 @@ mod line;
 mod png;
 
 pub use field::{markers_png, vorticity_png};
-pub use line::line_plot_png;
+pub use line::{line_plot_png, log_log_plot_png};
 
 /// The long side of a picture of a physical domain, in pixels.
 pub const LONG_SIDE_PX: u32 = 850;

@@ -13,7 +13,7 @@ mod oscillation;
 mod pressurized_circle;
 mod sphere;
 mod taylor_green;
-mod util;
+pub(crate) mod util;
 
 pub use metric::{Check, Metric};
 
@@ -106,6 +106,12 @@ const VALIDATIONS: &[Validation] = &[
         about: "Peskin's left heart: ejection fraction, valve regurgitation, volume bookkeeping, P-V loop",
         run: heart::run,
         in_all: InAll::QuickOnly,
+    },
+    Validation {
+        name: "stability",
+        about: "stability map: largest stable dt against stiffness and grid, vs sqrt(rho h^D / K)",
+        run: crate::stability::run,
+        in_all: InAll::Both,
     },
     Validation {
         name: "flag_uniform_flow",

@@ -7,12 +7,19 @@ use super::validate::{Problem, validate};
 use std::path::Path;
 
 /// Reads and checks the case file at `path`.
+///
+/// A time step past [`WARN_MARGIN`](crate::stability::WARN_MARGIN) times the explicit
+/// elastic estimate is allowed but logged as a warning ([`crate::stability`]).
 pub fn load(path: &Path) -> Result<Case, CaseError> {
     let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
         file: path.to_path_buf(),
         source,
     })?;
-    parse(&text, path)
+    let case = parse(&text, path)?;
+    if let Some(w) = crate::stability::check(&case).and_then(|c| c.warning()) {
+        tracing::warn!("{}: {w}", path.display());
+    }
+    Ok(case)
 }
 
 /// Parses and checks case text; `file` is only used in error messages.
