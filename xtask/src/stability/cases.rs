@@ -15,12 +15,18 @@ pub struct Family {
     pub make: fn(cells: usize, multiplier: f64) -> anyhow::Result<Case>,
 }
 
-/// The two structures of the map.
-pub const FAMILIES: [Family; 2] = [
+/// The structures of the map.
+pub const FAMILIES: [Family; 3] = [
     Family {
         name: "membrane",
         about: "membrane_2d: ellipse relaxing in a unit periodic box, zero-rest-length springs",
         make: membrane,
+    },
+    Family {
+        name: "membrane_5pct",
+        about: "membrane_2d deformed by 5% only (semi-axes R / 1.05, 1.05 R): a slow flow, so \
+                the limit is the elastic one, not the CFL number of the relaxation",
+        make: membrane_5pct,
     },
     Family {
         name: "filament",
@@ -42,6 +48,18 @@ pub fn membrane(cells: usize, multiplier: f64) -> anyhow::Result<Case> {
     );
     scale_forces(&mut case, multiplier, 1.0);
     case.output.vtk = false;
+    Ok(case)
+}
+
+/// [`membrane`] started as the ellipse of semi-axes `R / 1.05` and `1.05 R` (the same area
+/// as the circle of radius `R` it relaxes to).
+pub fn membrane_5pct(cells: usize, multiplier: f64) -> anyhow::Result<Case> {
+    let mut case = membrane(cells, multiplier)?;
+    let ShapeSpec::Ellipse { semi_axes, .. } = &mut case.structures[0].shape else {
+        anyhow::bail!("membrane_2d must be an Ellipse");
+    };
+    let r = (semi_axes[0] * semi_axes[1]).sqrt();
+    *semi_axes = vec![r / 1.05, r * 1.05];
     Ok(case)
 }
 

@@ -76,6 +76,12 @@ impl Point {
     pub fn cfl_dt(&self) -> f64 {
         self.h / self.limit.max_speed
     }
+
+    /// The largest CFL number of the largest stable run: near 1, the limit found is the
+    /// watch's CFL limit rather than the elastic one.
+    pub fn cfl_at_limit(&self) -> f64 {
+        self.limit.stable / self.cfl_dt()
+    }
 }
 
 /// Runs the sweep; `quick` selects the CI form.
@@ -111,7 +117,7 @@ pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
                     wall_s: start.elapsed().as_secs_f64(),
                 };
                 println!(
-                    "   {:<9} {cells:>4}^2 x{multiplier:<5} dt_stable {:.4e} = {:.2} dt_el ({} runs, {:.1} s)",
+                    "   {:<13} {cells:>4}^2 x{multiplier:<5} dt_stable {:.4e} = {:.2} dt_el ({} runs, {:.1} s)",
                     p.structure,
                     p.limit.stable,
                     p.ratio(),
@@ -141,12 +147,13 @@ fn metrics(points: &[Point], sweep: &Sweep) -> Vec<Metric> {
             p.ratio(),
             Check::Between(1.0, WARN_MARGIN),
             format!(
-                "dt_stable / dt_el: {:.4e} / {:.4e}; unstable at {:.4e} ({}); CFL dt {:.3e}",
+                "dt_stable / dt_el: {:.4e} / {:.4e}; unstable at {:.4e} ({}); CFL dt {:.3e}, CFL {:.2} at the limit",
                 p.limit.stable,
                 p.dt_elastic,
                 p.limit.unstable,
                 p.limit.why,
-                p.cfl_dt()
+                p.cfl_dt(),
+                p.cfl_at_limit()
             ),
         ));
     }

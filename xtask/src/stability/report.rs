@@ -7,7 +7,7 @@ use std::path::Path;
 
 /// The CSV header (one row per measured point).
 const HEADER: &str = "structure,cells,h,stiffness_multiplier,stiffness_bound,dt_stable,dt_unstable,\
-                      dt_elastic,ratio,cfl_dt,unstable_by,probes,wall_s";
+                      dt_elastic,ratio,cfl_dt,cfl_at_limit,unstable_by,probes,wall_s";
 
 /// Writes `path` atomically: one row per point.
 pub fn write_csv(path: &Path, points: &[Point]) -> anyhow::Result<()> {
@@ -15,7 +15,7 @@ pub fn write_csv(path: &Path, points: &[Point]) -> anyhow::Result<()> {
     for p in points {
         writeln!(
             text,
-            "{},{},{:e},{},{:e},{:e},{:e},{:e},{:.4},{:e},{},{},{:.2}",
+            "{},{},{:e},{},{:e},{:e},{:e},{:e},{:.4},{:e},{:.4},{},{},{:.2}",
             p.structure,
             p.cells,
             p.h,
@@ -26,6 +26,7 @@ pub fn write_csv(path: &Path, points: &[Point]) -> anyhow::Result<()> {
             p.dt_elastic,
             p.ratio(),
             p.cfl_dt(),
+            p.cfl_at_limit(),
             p.limit.why,
             p.limit.probes,
             p.wall_s
@@ -38,12 +39,12 @@ pub fn write_csv(path: &Path, points: &[Point]) -> anyhow::Result<()> {
 /// Prints the map as a table.
 pub fn print_table(points: &[Point]) {
     println!(
-        "   {:<9} {:>5} {:>8} {:>10} {:>11} {:>11} {:>7} {:>10}  unstable by",
-        "structure", "cells", "stiff x", "K", "dt_stable", "dt_el", "ratio", "CFL dt"
+        "   {:<13} {:>5} {:>7} {:>10} {:>11} {:>11} {:>6} {:>10} {:>5}  unstable by",
+        "structure", "cells", "stiff x", "K", "dt_stable", "dt_el", "ratio", "CFL dt", "CFL"
     );
     for p in points {
         println!(
-            "   {:<9} {:>5} {:>8} {:>10.3e} {:>11.4e} {:>11.4e} {:>7.2} {:>10.3e}  {}",
+            "   {:<13} {:>5} {:>7} {:>10.3e} {:>11.4e} {:>11.4e} {:>6.2} {:>10.3e} {:>5.2}  {}",
             p.structure,
             p.cells,
             p.multiplier,
@@ -52,6 +53,7 @@ pub fn print_table(points: &[Point]) {
             p.dt_elastic,
             p.ratio(),
             p.cfl_dt(),
+            p.cfl_at_limit(),
             p.limit.why
         );
     }
