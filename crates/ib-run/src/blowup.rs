@@ -20,14 +20,15 @@
 //! quantities of the last good step.
 //!
 //! The likely cause is the elastic (stiff springs) one when `dt` exceeds the explicit elastic
-//! estimate `dt_el = sqrt(rho h^D / K)`, `K` the largest structure's
-//! [`stiffness_bound`](ib_structure::Structure::stiffness_bound) (force per displacement of
-//! a point): a point's force moves about a cell of fluid, mass `rho h^D`, so the fastest
-//! elastic mode has `omega^2 ~ K / (rho h^D)` and an explicit step needs `dt omega` of
-//! order one. This is an order-of-magnitude estimate of the inviscid scaling, not a bound
-//! (Stockie & Wetton, 1999, analyse the stiffness of the IB method in full); viscosity makes
-//! it pessimistic (the membrane at 100 times its stiffness and 32^2 runs stable at 12 times
-//! `dt_el`). Otherwise the cause is the advective CFL one. The suggested time step is half
+//! estimate `dt_el = sqrt(rho h^D / K)` ([`crate::stability::elastic_dt`]), `K` the largest
+//! structure's [`stiffness_bound`](ib_structure::Structure::stiffness_bound) (force per
+//! displacement of a point): a point's force moves about a cell of fluid, mass `rho h^D`, so
+//! the fastest elastic mode has `omega^2 ~ K / (rho h^D)` and an explicit step needs
+//! `dt omega` of order one. This is an order-of-magnitude estimate of the inertial scaling,
+//! not a bound (Stockie & Wetton, 1999, analyse the stiffness of the IB method in full); it
+//! is pessimistic: the measured largest stable time step of the membrane and the filament is
+//! 10 to 23 times `dt_el`, and scales like `K^(-1/2)` (`cargo xtask stability`,
+//! docs/stability.md). Otherwise the cause is the advective CFL one. The suggested time step is half
 //! the current one, or less: `dt_el / 2` for stiff springs, `0.5 h / max|u|` (with `max|u|`
 //! from the start of the window) for the CFL.
 

@@ -6,11 +6,11 @@
 //! reads it every step, and so on. The plan is logged at the start of a run and printed by
 //! `ib run`.
 
-use crate::stability::DtCheck;
 use crate::case::{
     Case, ForceSpec, MassMethod, MeterSpec, SolverChoice, SourceLawSpec, SourceSpec,
     shape_point_count, sides, spreads_mass,
 };
+use crate::stability::DtCheck;
 use ib_delta::KernelKind;
 use ib_ns::Advection;
 use std::fmt;
@@ -111,7 +111,11 @@ impl Plan {
             .as_ref()
             .and_then(|spec| crate::heart::expand(spec, case, 0).ok());
         match heart {
-            None => Self::of(case, Vec::new(), crate::stability::check_with_heart(case, &[])),
+            None => Self::of(
+                case,
+                Vec::new(),
+                crate::stability::check_with_heart(case, &[]),
+            ),
             Some(e) => {
                 let parts = e
                     .bodies

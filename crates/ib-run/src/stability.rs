@@ -121,11 +121,12 @@ pub(crate) fn check_with_heart(case: &Case, heart: &[Body<3>]) -> Option<DtCheck
         2 => stiffnesses::<2>(case, end)?,
         _ => stiffnesses::<3>(case, end)?,
     };
-    stiffest.extend(
-        heart
-            .iter()
-            .map(|b| (b.structure.name().to_string(), max_stiffness(&b.structure, end))),
-    );
+    stiffest.extend(heart.iter().map(|b| {
+        (
+            b.structure.name().to_string(),
+            max_stiffness(&b.structure, end),
+        )
+    }));
     let (structure, k) = stiffest
         .into_iter()
         .filter(|(_, k)| *k > 0.0)
@@ -163,9 +164,10 @@ mod tests {
 
     #[test]
     fn the_estimate_is_the_inertial_time_of_a_cell_of_fluid() {
-        // rho h^2 / K = 4 * 0.01 / 1 -> 0.2; no stiffness: no limit.
+        // 2D: rho h^2 / K = 4 * 0.01 / 1 -> 0.2; 3D: h^3 / K = 1e-3 / 1e-2 -> sqrt(0.1);
+        // no stiffness: no limit.
         assert!((elastic_dt(4.0, 0.1, 2, 1.0) - 0.2).abs() < 1e-15);
-        assert!((elastic_dt(1.0, 0.1, 3, 1e-3) - 1e-3f64.sqrt()).abs() < 1e-15);
+        assert!((elastic_dt(1.0, 0.1, 3, 1e-2) - 0.1f64.sqrt()).abs() < 1e-15);
         assert_eq!(elastic_dt(1.0, 0.1, 2, 0.0), f64::INFINITY);
     }
 }

@@ -13,9 +13,11 @@ fn cases_dir() -> PathBuf {
 
 fn membrane_with_dt(dt: &str) -> ib_run::case::Case {
     let text = std::fs::read_to_string(cases_dir().join("membrane_2d.ron")).unwrap();
-    assert!(text.contains("dt: 1.25e-4"));
+    let shipped = "dt: 1.25e-4, end_time: 0.55";
+    assert!(text.contains(shipped));
+    // One step: the end time must be a whole number of steps.
     parse(
-        &text.replace("dt: 1.25e-4", &format!("dt: {dt}")),
+        &text.replace(shipped, &format!("dt: {dt}, end_time: {dt}")),
         Path::new("membrane.ron"),
     )
     .unwrap_or_else(|e| panic!("{e}"))
@@ -57,7 +59,12 @@ fn a_time_step_far_past_the_estimate_is_warned_about() {
     assert_eq!(ok.structure, "membrane");
     // Just within the margin, then past it.
     let within = format!("{:e}", 0.99 * WARN_MARGIN * ok.dt_elastic);
-    assert!(check(&membrane_with_dt(&within)).unwrap().warning().is_none());
+    assert!(
+        check(&membrane_with_dt(&within))
+            .unwrap()
+            .warning()
+            .is_none()
+    );
     let past = membrane_with_dt(&format!("{:e}", 1.01 * WARN_MARGIN * ok.dt_elastic));
     let w = check(&past).unwrap().warning().expect("a warning");
     for needle in ["time.dt", "elastic estimate", "margin", "`membrane`"] {

@@ -302,7 +302,7 @@ fn schedule(loads: &str) -> Schedule {
 #[test]
 fn the_pressure_is_computed_every_step_only_for_pressure_laws() {
     let pulsing = r#"(name: "jet", position: [0.5, 0.5, 0.5],
-        strength: Sinusoid(mean: 0.0, amplitude: 1.0, period: 0.13, phase: 0.0))"#;
+        strength: Sinusoid(mean: 0.0, amplitude: 0.2, period: 0.13, phase: 0.0))"#;
     // A prescribed source and a gauge: the pressure at outputs only, and the gauge rows are
     // the pressure of their own step (it changes at each output step and only then).
     let (log, cols, rows, plan) = schedule(&format!(

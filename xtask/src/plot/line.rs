@@ -11,13 +11,19 @@ use std::path::Path;
 /// Picture size and the plot rectangle inside it, in pixels.
 const SIZE: (u32, u32) = (800, 500);
 const FRAME: [i32; 4] = [80, 40, 780, 440]; // left, top, right, bottom
-const PALETTE: [RGBColor; 6] = [
+/// The plot rectangle's right edge when the legend is outside it.
+const RIGHT_WITH_LEGEND: i32 = 545;
+const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
 ];
 
 /// The padded range of the finite values: `(lo, hi)` with `lo < hi`.
@@ -105,6 +111,8 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
 struct Layout<'a> {
     scales: [Scale; 2],
     dashed: &'a [Series<'a>],
+    /// The legend to the right of the plot rectangle (narrowed), not inside its top right.
+    legend_outside: bool,
 }
 
 /// Draws the plot; text only if `text` (then a font must be registered).
@@ -127,7 +135,15 @@ fn line_canvas(
     let ys: Vec<f64> = all().flat_map(|s| s.y).map(|&v| sy.coord(v)).collect();
     let (xlo, xhi) = range(xs.iter());
     let (ylo, yhi) = range(ys.iter());
-    let [l, t, r, b] = FRAME;
+    let [l, t, mut r, b] = FRAME;
+    if layout.legend_outside {
+        r = RIGHT_WITH_LEGEND;
+    }
+    let legend_x = if layout.legend_outside {
+        r + 15
+    } else {
+        r - 190
+    };
     let px = |x: f64| l + ((x - xlo) / (xhi - xlo) * f64::from(r - l)).round() as i32;
     let py = |y: f64| b - ((y - ylo) / (yhi - ylo) * f64::from(b - t)).round() as i32;
     let mut c = Canvas::new(SIZE.0, SIZE.1, [0.0; 2], [1.0; 2]);
@@ -183,7 +199,7 @@ fn line_canvas(
         if text && !s.name.is_empty() {
             let y = t + 14 + 22 * legend;
             legend += 1;
-            let sample = [(r - 190, y), (r - 160, y)];
+            let sample = [(legend_x, y), (legend_x + 30, y)];
             if dash {
                 area.draw(&DashedPathElement::new(sample, 8, 6, style))
             } else {
@@ -191,7 +207,7 @@ fn line_canvas(
             }
             .map_err(draw_err)?;
             let label = font(15.0, HPos::Left, VPos::Center);
-            area.draw_text(s.name, &label, (r - 152, y))
+            area.draw_text(s.name, &label, (legend_x + 38, y))
                 .map_err(draw_err)?;
         }
     }
@@ -239,6 +255,7 @@ pub fn line_plot_png(
     let layout = Layout {
         scales: [Scale::Linear; 2],
         dashed: &[],
+        legend_outside: false,
     };
     line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
 }
@@ -246,7 +263,7 @@ pub fn line_plot_png(
 /// Writes the PNG `path` (800 x 500) as [`line_plot_png`] does, on log–log axes (ticks at
 /// decades, and at 2 and 5 times them over a short range; points with a coordinate `<= 0`
 /// are left out), with `dashed[k]` drawn dashed in the colour of `series[k]` (in the legend
-/// only if it is named).
+/// only if it is named) and the legend to the right of the plot.
 ///
 /// # Errors
 ///
@@ -263,6 +280,7 @@ pub fn log_log_plot_png(
     let layout = Layout {
         scales: [Scale::Log; 2],
         dashed,
+        legend_outside: true,
     };
     line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
 }
@@ -314,6 +332,7 @@ mod tests {
         let layout = Layout {
             scales: [Scale::Log; 2],
             dashed: &dashed,
+            legend_outside: false,
         };
         let c = line_canvas(&solid, layout, ["", "", ""], false).unwrap();
         let xs: Vec<f64> = x.iter().map(|v| v.log10()).collect();
@@ -338,7 +357,10 @@ mod tests {
                 .count()
         };
         let (full, dash) = (hits(0.0), hits(2f64.log10()));
-        assert!(full > 600 && dash > 200 && dash < full - 100, "{full} {dash}");
+        assert!(
+            full > 600 && dash > 200 && dash < full - 100,
+            "{full} {dash}"
+        );
     }
 
     #[test]
@@ -354,6 +376,7 @@ mod tests {
         let linear = Layout {
             scales: [Scale::Linear; 2],
             dashed: &[],
+            legend_outside: false,
         };
         let c = line_canvas(&s, linear, labels, false).unwrap();
         let ((xlo, xhi), (ylo, yhi)) = (range(x.iter()), range(y.iter()));

@@ -13,6 +13,9 @@ pub struct Family {
     pub about: &'static str,
     /// The case on `cells x cells` with every stiffness times `multiplier`.
     pub make: fn(cells: usize, multiplier: f64) -> anyhow::Result<Case>,
+    /// Allowed distance of the fitted exponent `d log dt_stable / d log K` from the
+    /// estimate's `-1/2`.
+    pub exponent_band: f64,
 }
 
 /// The structures of the map.
@@ -21,18 +24,23 @@ pub const FAMILIES: [Family; 3] = [
         name: "membrane",
         about: "membrane_2d: ellipse relaxing in a unit periodic box, zero-rest-length springs",
         make: membrane,
+        // At high stiffness its limit is the CFL number of the fast relaxation, whose speed
+        // grows faster than sqrt(K) (relatively less viscous): measured -0.55 to -0.58.
+        exponent_band: 0.1,
     },
     Family {
         name: "membrane_5pct",
         about: "membrane_2d deformed by 5% only (semi-axes R / 1.05, 1.05 R): a slow flow, so \
                 the limit is the elastic one, not the CFL number of the relaxation",
         make: membrane_5pct,
+        exponent_band: 0.05,
     },
     Family {
         name: "filament",
         about: "massless flag_uniform_flow filament (stretching + bending, tethered end) in a \
                 uniform stream, periodic box",
         make: filament,
+        exponent_band: 0.05,
     },
 ];
 

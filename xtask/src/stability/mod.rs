@@ -10,7 +10,8 @@
 //! Checked, for every point: the measured limit lies between `dt_el` and
 //! [`WARN_MARGIN`]` dt_el` (the estimate is pessimistic, and no stable time step lies past the
 //! margin at which the case loader warns); for every structure and grid: the fitted exponent of
-//! the limit against `K` is within [`SLOPE_BAND`] of the estimate's `-1/2`.
+//! the limit against `K` is within the structure's
+//! [`exponent_band`](cases::Family::exponent_band) of the estimate's `-1/2`.
 //!
 //! Writes `target/validation/stability/{stability.csv, stability.png, summary.json}`.
 //! Full: grids 32, 64, 128 and stiffness times 1, 10, 100, 1000. Quick (CI): grid 32 and
@@ -26,9 +27,6 @@ use ib::run::stability::WARN_MARGIN;
 use probe::Limit;
 use std::path::Path;
 use std::time::Instant;
-
-/// Allowed distance of the fitted exponent `d log dt_stable / d log K` from `-1/2`.
-pub const SLOPE_BAND: f64 = 0.1;
 
 /// Grids and stiffness multipliers of a sweep.
 struct Sweep {
@@ -93,9 +91,8 @@ pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
         for &cells in sweep.grids {
             for &multiplier in sweep.multipliers {
                 let base = (family.make)(cells, multiplier)?;
-                let check = ib::run::stability::check(&base).ok_or_else(|| {
-                    anyhow::anyhow!("{} has no stiff structure", family.name)
-                })?;
+                let check = ib::run::stability::check(&base)
+                    .ok_or_else(|| anyhow::anyhow!("{} has no stiff structure", family.name))?;
                 let start = Instant::now();
                 let limit = probe::largest_stable(
                     |dt| {
@@ -171,7 +168,7 @@ fn metrics(points: &[Point], sweep: &Sweep) -> Vec<Metric> {
             m.push(Metric::new(
                 &format!("{}_{cells}_exponent", family.name),
                 fitted_order(&k, &dt),
-                Check::Between(-0.5 - SLOPE_BAND, -0.5 + SLOPE_BAND),
+                Check::Between(-0.5 - family.exponent_band, -0.5 + family.exponent_band),
                 format!(
                     "least-squares slope of log dt_stable against log K over {} stiffnesses; the estimate's is -1/2",
                     line.len()

@@ -8,8 +8,8 @@
 //! unstable, not merely inaccurate.
 
 use ib::run::blowup::Watch;
-use ib::run::case::Case;
 use ib::run::build;
+use ib::run::case::Case;
 
 /// Steps each trial time step runs.
 pub const STEPS: usize = 400;
@@ -66,7 +66,8 @@ pub fn probe(case: &Case) -> anyhow::Result<Outcome> {
             });
         }
         let e = energy(&sim);
-        if !(e <= ENERGY_BOUND * e0) {
+        // A NaN energy fails the bound, too.
+        if e.is_nan() || e > ENERGY_BOUND * e0 {
             return Ok(Outcome::Unstable {
                 step,
                 why: "EnergyBound".into(),

@@ -82,13 +82,21 @@ pub fn write_png(path: &Path, points: &[Point]) -> anyhow::Result<()> {
         .collect();
     let solid: Vec<Series> = data
         .iter()
-        .map(|(name, k, stable, _)| Series { name, x: k, y: stable })
+        .map(|(name, k, stable, _)| Series {
+            name,
+            x: k,
+            y: stable,
+        })
         .collect();
     let dashed: Vec<Series> = data
         .iter()
         .enumerate()
         .map(|(i, (_, k, _, estimate))| Series {
-            name: if i == 0 { "sqrt(rho h^2 / K), dashed" } else { "" },
+            name: if i == 0 {
+                "sqrt(rho h^2 / K), dashed"
+            } else {
+                ""
+            },
             x: k,
             y: estimate,
         })
