@@ -5,11 +5,13 @@
 //! cargo xtask validate --all [--quick]
 //! cargo xtask validate --list
 //! cargo xtask bench [--quick]
+//! cargo xtask stability [--quick]
 //! ```
 #![forbid(unsafe_code)]
 
 mod bench;
 mod plot;
+mod stability;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -44,6 +46,13 @@ enum Command {
         #[arg(long)]
         quick: bool,
     },
+    /// The stability map (the `stability` validation): largest stable dt against stiffness
+    /// and grid, compared with the explicit elastic estimate.
+    Stability {
+        /// Grid 32 and two stiffnesses only (what CI runs).
+        #[arg(long)]
+        quick: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -55,5 +64,6 @@ fn main() -> ExitCode {
             list,
         } => validate::main(&names, all, quick, list),
         Command::Bench { quick } => bench::main(quick),
+        Command::Stability { quick } => validate::main(&["stability".into()], false, quick, false),
     }
 }

@@ -15,7 +15,7 @@ mod loglog;
 mod png;
 
 pub use field::{markers_png, vorticity_png};
-pub use line::line_plot_png;
+pub use line::{line_plot_png, log_log_plot_png};
 pub use loglog::{Mark, Panel, loglog_png};
 
 /// The long side of a picture of a physical domain, in pixels.

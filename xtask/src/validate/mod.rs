@@ -108,6 +108,12 @@ const VALIDATIONS: &[Validation] = &[
         in_all: InAll::QuickOnly,
     },
     Validation {
+        name: "stability",
+        about: "stability map: largest stable dt against stiffness and grid, vs sqrt(rho h^D / K)",
+        run: crate::stability::run,
+        in_all: InAll::Both,
+    },
+    Validation {
         name: "flag_uniform_flow",
         about: "flag in a uniform stream (Huang, Shin & Sung 2007): Strouhal number and amplitude",
         run: flag::run,
