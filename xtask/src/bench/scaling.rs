@@ -109,7 +109,10 @@ pub fn grid_scaling<const D: usize>(grids: &[usize]) -> anyhow::Result<Vec<Scali
 }
 
 /// Full IB step time of `membrane_2d` on `n^2` cells with the shipped points per cell times
-/// each of `factors` (stiffness kappa / ds with them); first row: no structure at all.
+/// each of `factors`; first row: no structure at all. The springs' `stiffness` is divided by
+/// the factor, so that the link stiffness `stiffness / ds`, the stiffness bound and the step's
+/// stability stay those of the shipped membrane while the points multiply: the timing is of
+/// the IB work only, on a small grid (its fluid step is a small part of the step).
 pub fn points_scaling(n: usize, factors: &[f64]) -> anyhow::Result<Vec<ScalingRow>> {
     let base = curve_case_at(&load_case("membrane_2d")?, n);
     let mut rows = Vec::new();
@@ -130,7 +133,7 @@ pub fn points_scaling(n: usize, factors: &[f64]) -> anyhow::Result<Vec<ScalingRo
                 }
                 for force in &mut s.forces {
                     if let ForceSpec::Springs { stiffness, .. } = force {
-                        *stiffness = positive(stiffness.get() * f);
+                        *stiffness = positive(stiffness.get() / f);
                     }
                 }
             }
