@@ -4,10 +4,12 @@
 //! cargo xtask validate NAME [NAME...] [--quick]
 //! cargo xtask validate --all [--quick]
 //! cargo xtask validate --list
+//! cargo xtask bench [--quick]
 //! cargo xtask stability [--quick]
 //! ```
 #![forbid(unsafe_code)]
 
+mod bench;
 mod plot;
 mod stability;
 mod validate;
@@ -16,7 +18,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(about = "Validations of the ib workspace")]
+#[command(about = "Validations and benchmarks of the ib workspace")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -38,6 +40,12 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// The work–precision report and step-time scaling; writes target/bench/ and docs/BENCHMARKS.md.
+    Bench {
+        /// A tiny sweep (seconds) into target/bench/quick/; docs/ untouched.
+        #[arg(long)]
+        quick: bool,
+    },
     /// The stability map (the `stability` validation): largest stable dt against stiffness
     /// and grid, compared with the explicit elastic estimate.
     Stability {
@@ -55,6 +63,7 @@ fn main() -> ExitCode {
             quick,
             list,
         } => validate::main(&names, all, quick, list),
+        Command::Bench { quick } => bench::main(quick),
         Command::Stability { quick } => validate::main(&["stability".into()], false, quick, false),
     }
 }

@@ -7,12 +7,12 @@ mod falling_disk;
 mod filament;
 mod flag;
 mod heart;
-mod membrane;
+pub(crate) mod membrane;
 mod metric;
 mod oscillation;
-mod pressurized_circle;
+pub(crate) mod pressurized_circle;
 mod sphere;
-mod taylor_green;
+pub(crate) mod taylor_green;
 pub(crate) mod util;
 
 pub use metric::{Check, Metric};
