@@ -1,4 +1,4 @@
-//! Multidimensional real-to-complex FFT of C-ordered arrays, planned once, allocation-free.
+//! Multidimensional real-to-complex FFT of C-ordered arrays, planned once.
 //!
 //! The forward transform is a real FFT ([`realfft`]) of every row along the last (contiguous)
 //! axis, `n_{D-1}` reals to `m = n_{D-1}/2 + 1` complex values, followed by complex FFTs
@@ -6,9 +6,16 @@
 //! `[n_0, ..., n_{D-2}, m]`. Lines along a strided axis are gathered, a block of neighbouring
 //! lines at a time, into a contiguous buffer, transformed together and scattered back.
 //!
+//! The strided passes and the inverse's row pass run on the current rayon pool: the lines are
+//! dealt out to one task per thread (whole slabs when there are enough of them, otherwise
+//! ranges of columns), each with its own scratch, kept between calls. Every line is
+//! transformed by the same plan from the same values whatever the split, so the result is
+//! bit-identical for any number of threads.
+//!
 //! Both directions are unnormalized: `inverse(forward(x)) = (n_0 ... n_{D-1}) x`.
 //! Mode `k` of the half spectrum is `sum_j x_j exp(-2 pi i sum_d k_d j_d / n_d)`.
 
+use rayon::prelude::*;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
@@ -28,7 +35,15 @@ pub(crate) struct RealFftNd<const D: usize> {
     fwd: Vec<Arc<dyn Fft<f64>>>,
     inv: Vec<Arc<dyn Fft<f64>>>,
     scratch: Vec<Complex<f64>>,
+    /// Per-thread scratch of the parallel passes.
+    work: Vec<Work>,
+}
+
+/// One task's buffers: the gathered lines and the FFT scratch.
+#[derive(Clone)]
+struct Work {
     lines: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
 }
 
 impl<const D: usize> RealFftNd<D> {
@@ -50,10 +65,7 @@ impl<const D: usize> RealFftNd<D> {
             .chain([r2c.get_scratch_len(), c2r.get_scratch_len()])
             .max()
             .unwrap_or(0);
-        let lines_len = (0..D - 1)
-            .map(|d| block_width(inner(half_shape, d)) * shape[d])
-            .max()
-            .unwrap_or(0);
+        let lines_len = (0..D - 1).map(|d| LINES * shape[d]).max().unwrap_or(0);
         Self {
             shape,
             half_shape,
@@ -62,8 +74,24 @@ impl<const D: usize> RealFftNd<D> {
             fwd,
             inv,
             scratch: vec![Complex::default(); scratch_len],
-            lines: vec![Complex::default(); lines_len],
+            work: vec![
+                Work {
+                    lines: vec![Complex::default(); lines_len],
+                    scratch: vec![Complex::default(); scratch_len],
+                };
+                1
+            ],
         }
+    }
+
+    /// One [`Work`] per thread of the current pool (grown on first use in a larger pool).
+    fn work(&mut self) -> &mut [Work] {
+        let t = rayon::current_num_threads().max(1);
+        if self.work.len() < t {
+            let w = self.work[0].clone();
+            self.work.resize(t, w);
+        }
+        &mut self.work[..t]
     }
 
     /// Shape of the half spectrum, `[n_0, ..., n_{D-2}, n_{D-1}/2 + 1]`.
@@ -94,15 +122,10 @@ impl<const D: usize> RealFftNd<D> {
     /// Second half of a forward transform: the complex FFTs along every axis but the last.
     pub(crate) fn forward_axes(&mut self, output: &mut [Complex<f64>]) {
         assert_eq!(output.len(), self.half_len());
+        let hs = self.half_shape;
         for d in 0..D - 1 {
-            strided_fft(
-                &*self.fwd[d],
-                output,
-                self.half_shape,
-                d,
-                &mut self.lines,
-                &mut self.scratch,
-            );
+            let fft = self.fwd[d].clone();
+            strided_fft(&*fft, output, hs, d, self.work());
         }
     }
 
@@ -127,25 +150,29 @@ impl<const D: usize> RealFftNd<D> {
         let (nl, m) = (self.shape[D - 1], self.half_shape[D - 1]);
         assert_eq!(output.len(), self.shape.iter().product::<usize>());
         assert_eq!(input.len(), self.half_len());
+        let hs = self.half_shape;
         for d in 0..D - 1 {
-            strided_fft(
-                &*self.inv[d],
-                input,
-                self.half_shape,
-                d,
-                &mut self.lines,
-                &mut self.scratch,
-            );
+            let fft = self.inv[d].clone();
+            strided_fft(&*fft, input, hs, d, self.work());
         }
-        for (x, y) in input.chunks_exact_mut(m).zip(output.chunks_exact_mut(nl)) {
-            x[0].im = 0.0;
-            if nl % 2 == 0 {
-                x[m - 1].im = 0.0;
-            }
-            self.c2r
-                .process_with_scratch(x, y, &mut self.scratch)
-                .expect("row lengths are fixed when the plans are made");
-        }
+        let c2r = self.c2r.clone();
+        let work = self.work();
+        let rows = input.len() / m;
+        let per = rows.div_ceil(work.len());
+        input
+            .par_chunks_mut(per * m)
+            .zip(output.par_chunks_mut(per * nl))
+            .zip(work.par_iter_mut())
+            .for_each(|((xs, ys), w)| {
+                for (x, y) in xs.chunks_exact_mut(m).zip(ys.chunks_exact_mut(nl)) {
+                    x[0].im = 0.0;
+                    if nl % 2 == 0 {
+                        x[m - 1].im = 0.0;
+                    }
+                    c2r.process_with_scratch(x, y, &mut w.scratch)
+                        .expect("row lengths are fixed when the plans are made");
+                }
+            });
     }
 }
 
@@ -154,45 +181,71 @@ fn inner<const D: usize>(shape: [usize; D], d: usize) -> usize {
     shape[d + 1..].iter().product()
 }
 
-/// How many neighbouring strided lines are transformed together.
-fn block_width(inner: usize) -> usize {
-    LINES.min(inner.max(1))
-}
-
-/// Transforms every line along axis `d` of the C-ordered complex array `data` of `shape`.
+/// Transforms every line along axis `d` of the C-ordered complex array `data` of `shape`,
+/// one task per [`Work`]: groups of whole slabs (the blocks of constant leading indices) when
+/// there are at least as many slabs as tasks, otherwise ranges of columns of each slab.
 fn strided_fft<const D: usize>(
     fft: &dyn Fft<f64>,
     data: &mut [Complex<f64>],
     shape: [usize; D],
     d: usize,
-    lines: &mut [Complex<f64>],
-    scratch: &mut [Complex<f64>],
+    work: &mut [Work],
 ) {
     let n = shape[d];
     let inner = inner(shape, d);
     let outer: usize = shape[..d].iter().product();
-    let bw = block_width(inner);
-    for o in 0..outer {
-        let slab = &mut data[o * n * inner..(o + 1) * n * inner];
-        let mut j0 = 0;
-        while j0 < inner {
-            let w = bw.min(inner - j0);
-            let buf = &mut lines[..w * n];
-            for i in 0..n {
-                let src = &slab[i * inner + j0..i * inner + j0 + w];
-                for (t, v) in src.iter().enumerate() {
-                    buf[t * n + i] = *v;
+    let tasks = work.len();
+    if outer >= tasks {
+        let per = outer.div_ceil(tasks);
+        data.par_chunks_mut(per * n * inner)
+            .zip(work.par_iter_mut())
+            .for_each(|(group, w)| {
+                for slab in group.chunks_exact_mut(n * inner) {
+                    let mut rows: Vec<&mut [Complex<f64>]> = slab.chunks_exact_mut(inner).collect();
+                    columns(fft, &mut rows, w);
                 }
+            });
+        return;
+    }
+    let per = inner.div_ceil(tasks);
+    for slab in data.chunks_exact_mut(n * inner) {
+        // Task `t` gets columns `t per .. (t + 1) per` of every row.
+        let mut pieces: Vec<Vec<&mut [Complex<f64>]>> =
+            (0..tasks).map(|_| Vec::with_capacity(n)).collect();
+        for row in slab.chunks_exact_mut(inner) {
+            for (t, piece) in row.chunks_mut(per).enumerate() {
+                pieces[t].push(piece);
             }
-            fft.process_with_scratch(buf, scratch);
-            for i in 0..n {
-                let dst = &mut slab[i * inner + j0..i * inner + j0 + w];
-                for (t, v) in dst.iter_mut().enumerate() {
-                    *v = buf[t * n + i];
-                }
-            }
-            j0 += w;
         }
+        pieces
+            .par_iter_mut()
+            .zip(work.par_iter_mut())
+            .filter(|(rows, _)| !rows.is_empty())
+            .for_each(|(rows, w)| columns(fft, rows, w));
+    }
+}
+
+/// Transforms the columns of `rows` (the `n` points of each line, one per row, all rows of
+/// one width), `LINES` neighbouring columns at a time.
+fn columns(fft: &dyn Fft<f64>, rows: &mut [&mut [Complex<f64>]], w: &mut Work) {
+    let n = rows.len();
+    let width = rows[0].len();
+    let mut j0 = 0;
+    while j0 < width {
+        let bw = LINES.min(width - j0);
+        let buf = &mut w.lines[..bw * n];
+        for (i, row) in rows.iter().enumerate() {
+            for (t, v) in row[j0..j0 + bw].iter().enumerate() {
+                buf[t * n + i] = *v;
+            }
+        }
+        fft.process_with_scratch(buf, &mut w.scratch);
+        for (i, row) in rows.iter_mut().enumerate() {
+            for (t, v) in row[j0..j0 + bw].iter_mut().enumerate() {
+                *v = buf[t * n + i];
+            }
+        }
+        j0 += bw;
     }
 }
 
@@ -245,5 +298,36 @@ mod tests {
         check([2, 2]);
         check([3, 4, 5]);
         check([2, 6, 3]);
+    }
+
+    /// The spectrum and the inverse, bit for bit, in pools of 1, 2 and 3 threads.
+    #[test]
+    fn results_do_not_depend_on_the_thread_count() {
+        fn run<const D: usize>(shape: [usize; D], threads: usize) -> (Vec<u64>, Vec<u64>) {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let n: usize = shape.iter().product();
+                let mut x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 113) as f64 / 7.0).collect();
+                let mut f = RealFftNd::new(shape);
+                let mut spec = vec![Complex::default(); f.half_len()];
+                f.forward(&mut x, &mut spec);
+                let bits = spec
+                    .iter()
+                    .flat_map(|c| [c.re.to_bits(), c.im.to_bits()])
+                    .collect();
+                let mut back = vec![0.0; n];
+                f.inverse(&mut spec, &mut back);
+                (bits, back.iter().map(|v| v.to_bits()).collect())
+            })
+        }
+        for (a, b) in [(1, 2), (1, 3)] {
+            assert_eq!(run([16, 12], a), run([16, 12], b));
+            assert_eq!(run([6, 10, 8], a), run([6, 10, 8], b));
+            assert_eq!(run([1, 9, 20], a), run([1, 9, 20], b));
+            assert_eq!(run([3, 5, 7], a), run([3, 5, 7], b));
+        }
     }
 }
