@@ -37,7 +37,8 @@ pub fn cost_to_reach(points: &[(f64, f64)], target: f64) -> Option<usize> {
 pub fn target_errors(errors: &[f64], count: usize) -> Vec<f64> {
     let finite = errors.iter().filter(|e| e.is_finite() && **e > 0.0);
     let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(l, h), &e| (l.min(e), h.max(e)));
-    if !(lo <= hi) || count == 0 {
+    // No finite positive error leaves lo = inf > hi = 0 (neither can be NaN).
+    if lo > hi || count == 0 {
         return Vec::new();
     }
     // The round values 1, 3, 10, 30, ... times a power of ten inside [lo, hi].
