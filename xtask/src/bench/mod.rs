@@ -20,18 +20,12 @@ use report::{Machine, Summary};
 use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
-use sweep::{Plan, Problem, Record};
+use sweep::{Plan, Problem, Record, cost_and_error};
 
 /// Marks the Pareto front of each problem (CPU seconds against error).
 fn mark_fronts(records: &mut [Record]) {
     for p in Problem::ALL {
-        let idx: Vec<usize> = (0..records.len())
-            .filter(|&k| records[k].case == p.name())
-            .collect();
-        let pts: Vec<(f64, f64)> = idx
-            .iter()
-            .map(|&k| (records[k].cpu_s, records[k].error))
-            .collect();
+        let (idx, pts) = cost_and_error(records, p);
         for j in pareto::pareto_front(&pts) {
             records[idx[j]].pareto = true;
         }

@@ -4,7 +4,7 @@
 use super::goals::Goal;
 use super::pareto::{cost_to_reach, target_errors};
 use super::scaling::{Fit, ScalingRow};
-use super::sweep::{Plan, Problem, Record};
+use super::sweep::{Plan, Problem, Record, cost_and_error};
 use ib::run::output::write_atomic;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -25,13 +25,7 @@ pub struct CostRow {
 pub fn cost_table(records: &[Record]) -> Vec<CostRow> {
     let mut rows = Vec::new();
     for p in Problem::ALL {
-        let idx: Vec<usize> = (0..records.len())
-            .filter(|&k| records[k].case == p.name())
-            .collect();
-        let pts: Vec<(f64, f64)> = idx
-            .iter()
-            .map(|&k| (records[k].cpu_s, records[k].error))
-            .collect();
+        let (idx, pts) = cost_and_error(records, p);
         let errors: Vec<f64> = pts.iter().map(|p| p.1).collect();
         for target in target_errors(&errors, 3) {
             let run = cost_to_reach(&pts, target).map(|j| idx[j]);

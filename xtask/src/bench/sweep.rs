@@ -198,11 +198,33 @@ fn case_for(
     case
 }
 
+/// The indices of problem `p`'s records and their points (CPU seconds, error).
+pub fn cost_and_error(records: &[Record], p: Problem) -> (Vec<usize>, Vec<(f64, f64)>) {
+    let idx: Vec<usize> = (0..records.len())
+        .filter(|&k| records[k].case == p.name())
+        .collect();
+    let pts = idx
+        .iter()
+        .map(|&k| (records[k].cpu_s, records[k].error))
+        .collect();
+    (idx, pts)
+}
+
 /// What a run measured: its error, time step, steps and points.
 struct Outcome {
     error: f64,
     steps: usize,
     points: usize,
+}
+
+/// Runs a Taylor–Green `case` to its end: its velocity error against the exact solution.
+fn taylor_green_outcome<const D: usize>(case: &Case) -> anyhow::Result<Outcome> {
+    let sim = run_to_end::<D>(case, |_| {})?;
+    Ok(Outcome {
+        error: taylor_green::velocity_error(case, &sim),
+        steps: sim.step_index(),
+        points: 0,
+    })
 }
 
 /// Runs `case` of problem `p` to its end and measures its error (`reference`: the membrane
@@ -214,30 +236,8 @@ fn measure(
 ) -> anyhow::Result<(Outcome, [f64; 2])> {
     let points = |b: &[ib::run::Body<2>]| b.iter().map(|b| b.x.len()).sum();
     Ok(match p {
-        Problem::TaylorGreen2d => {
-            let sim = run_to_end::<2>(case, |_| {})?;
-            let error = taylor_green::velocity_error(case, &sim);
-            (
-                Outcome {
-                    error,
-                    steps: sim.step_index(),
-                    points: 0,
-                },
-                [f64::NAN; 2],
-            )
-        }
-        Problem::TaylorGreen3d => {
-            let sim = run_to_end::<3>(case, |_| {})?;
-            let error = taylor_green::velocity_error(case, &sim);
-            (
-                Outcome {
-                    error,
-                    steps: sim.step_index(),
-                    points: 0,
-                },
-                [f64::NAN; 2],
-            )
-        }
+        Problem::TaylorGreen2d => (taylor_green_outcome::<2>(case)?, [f64::NAN; 2]),
+        Problem::TaylorGreen3d => (taylor_green_outcome::<3>(case)?, [f64::NAN; 2]),
         Problem::Membrane2d => {
             let sim = run_to_end::<2>(case, |_| {})?;
             let w = half_widths(&sim.bodies()[0].x);

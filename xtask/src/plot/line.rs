@@ -13,19 +13,6 @@ const SIZE: (u32, u32) = (800, 500);
 const FRAME: [i32; 4] = [80, 40, 780, 440]; // left, top, right, bottom
 /// The plot rectangle's right edge when the legend is outside it.
 const RIGHT_WITH_LEGEND: i32 = 545;
-const PALETTE: [RGBColor; 10] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-];
-
 /// The padded range of the finite values: `(lo, hi)` with `lo < hi`.
 fn range<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
     let (lo, hi) = values
@@ -187,7 +174,7 @@ fn line_canvas(
     let solid = series.iter().map(|s| (s, false));
     let dashed = layout.dashed.iter().map(|s| (s, true));
     for (k, (s, dash)) in solid.enumerate().chain(dashed.enumerate()) {
-        let style = PALETTE[k % PALETTE.len()].stroke_width(2);
+        let style = super::PALETTE[k % super::PALETTE.len()].stroke_width(2);
         for piece in pieces(s) {
             if dash {
                 area.draw(&DashedPathElement::new(piece, 8, 6, style))
@@ -251,13 +238,12 @@ pub fn line_plot_png(
     y_label: &str,
     title: &str,
 ) -> anyhow::Result<()> {
-    let text = super::font::found().is_some();
     let layout = Layout {
         scales: [Scale::Linear; 2],
         dashed: &[],
         legend_outside: false,
     };
-    line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
+    save(path, series, layout, [x_label, y_label, title])
 }
 
 /// Writes the PNG `path` (800 x 500) as [`line_plot_png`] does, on log–log axes (ticks at
@@ -276,13 +262,23 @@ pub fn log_log_plot_png(
     y_label: &str,
     title: &str,
 ) -> anyhow::Result<()> {
-    let text = super::font::found().is_some();
     let layout = Layout {
         scales: [Scale::Log; 2],
         dashed,
         legend_outside: true,
     };
-    line_canvas(series, layout, [x_label, y_label, title], text)?.save(path)
+    save(path, series, layout, [x_label, y_label, title])
+}
+
+/// Draws the plot (with text if a font was found) and writes it to `path`.
+fn save(
+    path: &Path,
+    series: &[Series],
+    layout: Layout<'_>,
+    labels: [&str; 3],
+) -> anyhow::Result<()> {
+    let text = super::font::found().is_some();
+    line_canvas(series, layout, labels, text)?.save(path)
 }
 
 #[cfg(test)]

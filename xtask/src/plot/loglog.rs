@@ -6,15 +6,6 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-];
-
 /// How a series of a log–log panel is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Mark {
@@ -114,7 +105,7 @@ fn draw_panel(c: &mut Canvas, frame: [i32; 4], p: &Panel, text: bool) -> anyhow:
                 .filter(|(x, y)| ok(**x, **y))
                 .map(|(&x, &y)| (px(x), py(y)))
                 .collect();
-        let col = PALETTE[colour % PALETTE.len()];
+        let col = super::PALETTE[colour % super::PALETTE.len()];
         let style = match mark {
             Mark::Front => BLACK.stroke_width(2),
             Mark::Reference => RGBColor(120, 120, 120).stroke_width(1),

@@ -15,8 +15,25 @@ mod loglog;
 mod png;
 
 pub use field::{markers_png, vorticity_png};
+
 pub use line::{line_plot_png, log_log_plot_png};
 pub use loglog::{Mark, Panel, loglog_png};
+
+use plotters::style::RGBColor;
+
+/// Series colours of the line plots and log–log panels, in order.
+const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+];
 
 /// The long side of a picture of a physical domain, in pixels.
 pub const LONG_SIDE_PX: u32 = 850;
