@@ -46,7 +46,12 @@ pub fn target_errors(errors: &[f64], count: usize) -> Vec<f64> {
     let mut k = hi.log10().floor() as i32;
     loop {
         for m in [3.0, 1.0] {
-            let v = m * 10f64.powi(k);
+            // m / 10^-k is the correctly rounded m 10^k (3 * 0.1 is not 0.3).
+            let v = if k < 0 {
+                m / 10f64.powi(-k)
+            } else {
+                m * 10f64.powi(k)
+            };
             if v <= hi && v >= lo {
                 round.push(v);
             }
