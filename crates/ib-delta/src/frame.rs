@@ -35,12 +35,12 @@ impl<const D: usize> ScalarFrame<D> {
     /// point must have passed [`Geometry::assert_clear`].
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> [AxisStencil<W>; D] {
-        let mut st = [AxisStencil::EMPTY; D];
+        let mut c = [0.0; D];
         for e in 0..D {
-            let g = self.geo.coordinate(x, e);
-            st[e] = AxisStencil::new::<K>(g - self.shift[e], self.shape[e]);
+            c[e] = self.geo.coordinate(x, e) - self.shift[e];
         }
-        st
+        let (i0, w) = K::weights_lanes(c);
+        std::array::from_fn(|e| AxisStencil::from_weights(i0[e], w[e], self.shape[e]))
     }
 }
 
@@ -126,16 +126,42 @@ impl<const D: usize> VectorFrame<D> {
     /// point must have passed [`Geometry::assert_clear`].
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> VectorStencil<W, D> {
-        let mut st = VectorStencil {
-            normal: [AxisStencil::EMPTY; D],
-            tangential: [AxisStencil::EMPTY; D],
-        };
+        // Lanes 0..D the normal stencils, D..2D the tangential ones, computed in one call
+        // (padded to a fixed lane count: `2 * D` is not a constant expression here).
+        let mut c = [0.0; MAX_LANES];
         for e in 0..D {
             let g = self.geo.coordinate(x, e);
-            st.normal[e] = AxisStencil::new::<K>(g - self.normal_shift[e], self.normal_n[e]);
-            st.tangential[e] =
-                AxisStencil::new::<K>(g - self.tangential_shift[e], self.tangential_n[e]);
+            c[e] = g - self.normal_shift[e];
+            c[D + e] = g - self.tangential_shift[e];
         }
-        st
+        let (i0, w) = match D {
+            2 => lanes::<K, W, 4>(&c),
+            3 => lanes::<K, W, 6>(&c),
+            _ => lanes::<K, W, MAX_LANES>(&c),
+        };
+        VectorStencil {
+            normal: std::array::from_fn(|e| {
+                AxisStencil::from_weights(i0[e], w[e], self.normal_n[e])
+            }),
+            tangential: std::array::from_fn(|e| {
+                AxisStencil::from_weights(i0[D + e], w[D + e], self.tangential_n[e])
+            }),
+        }
     }
+}
+
+/// Lanes of [`VectorFrame::stencil`]: two per axis, for up to three axes.
+const MAX_LANES: usize = 6;
+
+/// [`Kernel::weights_lanes`] of the first `L` of the lanes `c`; the others are left zero.
+#[inline(always)]
+fn lanes<K: Kernel<W>, const W: usize, const L: usize>(
+    c: &[f64; MAX_LANES],
+) -> ([i64; MAX_LANES], [[f64; W]; MAX_LANES]) {
+    let (i, w) = K::weights_lanes::<L>(std::array::from_fn(|l| c[l]));
+    let mut i0 = [0; MAX_LANES];
+    let mut ws = [[0.0; W]; MAX_LANES];
+    i0[..L].copy_from_slice(&i);
+    ws[..L].copy_from_slice(&w);
+    (i0, ws)
 }

@@ -3,8 +3,10 @@
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
+use crate::simd::{Op, vectorized};
 use crate::stencil::gather;
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
+use std::marker::PhantomData;
 
 /// Interpolates a face vector (velocity) at the points, **overwriting** `out`:
 /// `out[k][d] = sum_faces u_d(x_face) delta_h(x_face - x[k]) h^D`, each component from its own
@@ -58,10 +60,41 @@ pub fn interpolate_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
         );
     }
     let comps = u.components().each_ref().map(|c| c.as_slice());
-    interpolate_vector_points::<K, W, D>(&frame, &comps, x, out);
+    vectorized(InterpolateVector::<K, W, D> {
+        frame: &frame,
+        comps: &comps,
+        x,
+        out,
+        kernel: PhantomData,
+    });
 }
 
 /// The point loop of [`interpolate_vector_with`] over any range of points.
+struct InterpolateVector<'a, K, const W: usize, const D: usize> {
+    frame: &'a VectorFrame<D>,
+    comps: &'a [&'a [f64]; D],
+    x: &'a [[f64; D]],
+    out: &'a mut [[f64; D]],
+    kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<W>, const W: usize, const D: usize> Op for InterpolateVector<'_, K, W, D> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let Self {
+            frame,
+            comps,
+            x,
+            out,
+            ..
+        } = self;
+        interpolate_vector_points::<K, W, D>(frame, comps, x, out);
+    }
+}
+
+#[inline(always)]
 fn interpolate_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
     frame: &VectorFrame<D>,
     comps: &[&[f64]; D],
@@ -184,8 +217,39 @@ fn interpolate_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         shape, frame.shape,
         "interpolate: the {loc:?} field is not shaped for this grid"
     );
-    for (xk, ok) in x.iter().zip(out.iter_mut()) {
-        let st = frame.stencil::<K, W>(xk);
-        *ok = gather(data, &frame.shape, st.each_ref());
+    vectorized(InterpolateScalar::<K, W, D> {
+        frame: &frame,
+        data,
+        x,
+        out,
+        kernel: PhantomData,
+    });
+}
+
+/// The point loop of the scalar interpolations.
+struct InterpolateScalar<'a, K, const W: usize, const D: usize> {
+    frame: &'a ScalarFrame<D>,
+    data: &'a [f64],
+    x: &'a [[f64; D]],
+    out: &'a mut [f64],
+    kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<W>, const W: usize, const D: usize> Op for InterpolateScalar<'_, K, W, D> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let Self {
+            frame,
+            data,
+            x,
+            out,
+            ..
+        } = self;
+        for (xk, ok) in x.iter().zip(out.iter_mut()) {
+            let st = frame.stencil::<K, W>(xk);
+            *ok = gather(data, &frame.shape, st.each_ref());
+        }
     }
 }

@@ -23,6 +23,35 @@ pub trait Kernel<const W: usize>: Copy + Default + Send + Sync + 'static {
     /// the chosen window (the dropped end weight is zero to round-off), so sums over the support
     /// are unaffected.
     fn weights(x: f64) -> (i64, [f64; W]);
+
+    /// [`Kernel::weights`] of `L` coordinates at once, bit-identical to `L` separate calls.
+    ///
+    /// The spreading loops ask for all the stencils of a point in one call (four in 2D, six in
+    /// 3D: the normal and the tangential stagger per axis). The provided method loops over
+    /// [`Kernel::weights`]; kernels override it with loops over the lanes that the compiler
+    /// turns into vector instructions (one vector square root for all stencils).
+    #[inline(always)]
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; W]; L]) {
+        let mut i0 = [0; L];
+        let mut w = [[0.0; W]; L];
+        for l in 0..L {
+            (i0[l], w[l]) = Self::weights(x[l]);
+        }
+        (i0, w)
+    }
+}
+
+/// `floor_split` of every lane: the first indices `floor(x) + offset` and the fractions.
+#[inline(always)]
+pub(crate) fn floor_split_lanes<const L: usize>(x: [f64; L], offset: i64) -> ([i64; L], [f64; L]) {
+    let mut i0 = [0; L];
+    let mut r = [0.0; L];
+    for l in 0..L {
+        let (fl, rl) = floor_split(x[l]);
+        i0[l] = fl.wrapping_add(offset);
+        r[l] = rl;
+    }
+    (i0, r)
 }
 
 /// `1.5 * 2^52`: adding it to `|x| < 2^51` rounds `x` to the nearest integer and leaves that
@@ -42,8 +71,9 @@ pub(crate) fn floor_split(x: f64) -> (i64, f64) {
     let k = s - ROUND_MAGIC;
     let ki = (s.to_bits() as i64).wrapping_sub(ROUND_MAGIC.to_bits() as i64);
     let above = k > x;
-    let fl = if above { k - 1.0 } else { k };
-    (ki.wrapping_sub(above as i64), x - fl)
+    // Branch-free (`k - 0.0 == k`), so that loops over lanes vectorize.
+    let fl = k - f64::from(u8::from(above));
+    (ki.wrapping_sub(i64::from(above)), x - fl)
 }
 
 #[cfg(test)]

@@ -149,6 +149,7 @@ mod interpolate;
 mod kernel;
 mod kernels;
 mod kind;
+mod simd;
 mod spread;
 mod stencil;
 mod support;
@@ -164,6 +165,8 @@ pub use kernels::{
     BAO6_K, BSpline, BSpline3, BSpline4, BSpline5, BSpline6, Bao6, Cosine4, Peskin4, Roma3,
 };
 pub use kind::KernelKind;
+#[doc(hidden)]
+pub use simd::{instruction_set, on_baseline};
 pub use spread::{
     spread_cell, spread_cell_with, spread_face, spread_face_with, spread_vector, spread_vector_with,
 };

@@ -3,8 +3,10 @@
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
+use crate::simd::{Op, vectorized};
 use crate::stencil::scatter;
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
+use std::marker::PhantomData;
 
 /// Spreads point vectors (forces) onto the faces as a density (force per volume), **adding**
 /// to `f`: for each component `d`, on the faces normal to `d`,
@@ -60,10 +62,44 @@ pub fn spread_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
     }
     let scale = 1.0 / grid.cell_volume();
     let mut comps = f.components_mut().each_mut().map(|c| c.as_mut_slice());
-    spread_vector_points::<K, W, D>(&frame, x, values, scale, &mut comps);
+    vectorized(SpreadVector::<K, W, D> {
+        frame: &frame,
+        x,
+        values,
+        scale,
+        comps: &mut comps,
+        kernel: PhantomData,
+    });
 }
 
 /// The point loop of [`spread_vector_with`] over any range of points and output buffers.
+struct SpreadVector<'a, 'b, K, const W: usize, const D: usize> {
+    frame: &'a VectorFrame<D>,
+    x: &'a [[f64; D]],
+    values: &'a [[f64; D]],
+    scale: f64,
+    comps: &'a mut [&'b mut [f64]; D],
+    kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<W>, const W: usize, const D: usize> Op for SpreadVector<'_, '_, K, W, D> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let Self {
+            frame,
+            x,
+            values,
+            scale,
+            comps,
+            ..
+        } = self;
+        spread_vector_points::<K, W, D>(frame, x, values, scale, comps);
+    }
+}
+
+#[inline(always)]
 fn spread_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
     frame: &VectorFrame<D>,
     x: &[[f64; D]],
@@ -194,19 +230,42 @@ fn spread_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         "spread: the {loc:?} field is not shaped for this grid"
     );
     let scale = 1.0 / grid.cell_volume();
-    spread_scalar_points::<K, W, D>(&frame, x, values, scale, data);
+    vectorized(SpreadScalar::<K, W, D> {
+        frame: &frame,
+        x,
+        values,
+        scale,
+        data,
+        kernel: PhantomData,
+    });
 }
 
 /// The point loop of the scalar spreads over any range of points and output buffer.
-fn spread_scalar_points<K: Kernel<W>, const W: usize, const D: usize>(
-    frame: &ScalarFrame<D>,
-    x: &[[f64; D]],
-    values: &[f64],
+struct SpreadScalar<'a, K, const W: usize, const D: usize> {
+    frame: &'a ScalarFrame<D>,
+    x: &'a [[f64; D]],
+    values: &'a [f64],
     scale: f64,
-    data: &mut [f64],
-) {
-    for (xk, &vk) in x.iter().zip(values) {
-        let st = frame.stencil::<K, W>(xk);
-        scatter(data, &frame.shape, st.each_ref(), vk * scale);
+    data: &'a mut [f64],
+    kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<W>, const W: usize, const D: usize> Op for SpreadScalar<'_, K, W, D> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run(self) {
+        let Self {
+            frame,
+            x,
+            values,
+            scale,
+            data,
+            ..
+        } = self;
+        for (xk, &vk) in x.iter().zip(values) {
+            let st = frame.stencil::<K, W>(xk);
+            scatter(data, &frame.shape, st.each_ref(), vk * scale);
+        }
     }
 }

@@ -3,7 +3,7 @@
 //! A point's stencil is `D` one-dimensional [`AxisStencil`]s: the first grid index and `W`
 //! weights per axis. The loops run over the outer `D - 1` axes and touch contiguous rows of
 //! `W` values along the last axis (C order). Whether an axis wraps is decided once per point
-//! and axis, when its stencil is built ([`AxisStencil::new`]); stencils that cross a periodic
+//! and axis, when its stencil is built ([`AxisStencil::from_weights`]); stencils that cross a periodic
 //! end take a slower path that wraps every index, all others (every stencil on a bounded
 //! axis) the contiguous one. Everything here works on raw slices and point ranges, so a
 //! parallel driver can give each thread its own points and its own output buffer.
@@ -35,8 +35,6 @@
 //! test the clearance in a pass over the points before their loop, only when the grid has a
 //! bounded axis, which leaves the periodic hot loop as it was.
 
-use crate::kernel::Kernel;
-
 /// The support of one point along one axis: first index and kernel weights.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct AxisStencil<const W: usize> {
@@ -49,24 +47,17 @@ pub(crate) struct AxisStencil<const W: usize> {
 }
 
 impl<const W: usize> AxisStencil<W> {
-    /// A placeholder, overwritten before use.
-    pub const EMPTY: Self = Self {
-        start: 0,
-        w: [0.0; W],
-        wraps: false,
-    };
-
-    /// The stencil of a point at grid coordinate `coord` (relative to index 0 of its location)
-    /// on an axis whose array has `n` entries, the first index wrapped into `0..n`.
+    /// The stencil of a point whose support along an axis of `n` entries starts at `i0` with
+    /// weights `w` ([`crate::Kernel::weights`] of the point's grid coordinate relative to index 0 of
+    /// its location), the first index wrapped into `0..n`.
     ///
     /// The same code serves both boundary kinds. On a periodic axis the support may wrap. On
     /// a bounded axis the caller has checked the clearance rule, so `0 <= i0 <= n - W` (see
     /// the module documentation): `start = i0` and `wraps` is false, the contiguous path. (A
-    /// [`Kernel`] that broke the contract of [`Kernel::weights`] would still index in range,
+    /// [`crate::Kernel`] that broke the contract of [`crate::Kernel::weights`] would still index in range,
     /// through the wrapping path.)
     #[inline(always)]
-    pub fn new<K: Kernel<W>>(coord: f64, n: usize) -> Self {
-        let (i0, w) = K::weights(coord);
+    pub fn from_weights(i0: i64, w: [f64; W], n: usize) -> Self {
         let start = if i0 >= 0 && (i0 as u64) < n as u64 {
             i0 as usize
         } else {

@@ -1,6 +1,6 @@
 //! Bao, Kaye and Peskin's six-point C^3 kernel (IB6).
 
-use crate::kernel::{Kernel, floor_split};
+use crate::kernel::{Kernel, floor_split, floor_split_lanes};
 
 /// `K = 59/60 - sqrt(29)/20`, the constant second moment of [`Bao6`].
 ///
@@ -22,6 +22,12 @@ const CB: f64 = 22.0 / 3.0 - 7.0 * BAO6_K;
 /// `r` in `[0, 1]`, all from one shared `phi_0` (one square root).
 #[inline(always)]
 pub(crate) fn bao6_phis(r: f64) -> [f64; 6] {
+    bao6_from_phi0(r, bao6_phi0(r))
+}
+
+/// `phi_0(r)`, the root of the quadratic of Bao et al.
+#[inline(always)]
+fn bao6_phi0(r: f64) -> f64 {
     let r2 = r * r;
     let r3 = r2 * r;
     let kr2 = BAO6_K + r2;
@@ -34,11 +40,19 @@ pub(crate) fn bao6_phis(r: f64) -> [f64; 6] {
     let s = disc.sqrt();
     // phi0 = (-beta + sgn(3/2 - K) sqrt(disc)) / (2 alpha), with sgn(3/2 - K) = +1, written
     // without cancellation on either sign of beta.
-    let p0 = if beta > 0.0 {
+    if beta > 0.0 {
         -2.0 * gamma / (beta + s)
     } else {
         (s - beta) / 56.0
-    };
+    }
+}
+
+/// The six weights `phi_k(r)` from `p0 = phi_0(r)`.
+#[inline(always)]
+fn bao6_from_phi0(r: f64, p0: f64) -> [f64; 6] {
+    let r2 = r * r;
+    let r3 = r2 * r;
+    let kr2 = BAO6_K + r2;
     let a = 0.125 * kr2 - 0.0625;
     let b = C1 * r + r3 / 12.0;
     let c = C2 * r - r3 / 6.0;
@@ -92,5 +106,21 @@ impl Kernel<6> for Bao6 {
         let p = bao6_phis(r);
         // Node floor(x) - 2 + j sits at offset (3 - k) - r with k = 5 - j.
         (fl.wrapping_sub(2), [p[5], p[4], p[3], p[2], p[1], p[0]])
+    }
+
+    #[inline(always)]
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; 6]; L]) {
+        let (i0, r) = floor_split_lanes(x, -2);
+        // The steps of `bao6_phis`, each over all lanes.
+        let mut p0 = [0.0; L];
+        for l in 0..L {
+            p0[l] = bao6_phi0(r[l]);
+        }
+        let mut w = [[0.0; 6]; L];
+        for l in 0..L {
+            let p = bao6_from_phi0(r[l], p0[l]);
+            w[l] = [p[5], p[4], p[3], p[2], p[1], p[0]];
+        }
+        (i0, w)
     }
 }

@@ -1,7 +1,7 @@
 //! Peskin's four-point kernel (IB4), Roma, Peskin and Berger's three-point kernel (IB3) and
 //! the four-point cosine kernel.
 
-use crate::kernel::{Kernel, floor_split};
+use crate::kernel::{Kernel, floor_split, floor_split_lanes};
 use std::f64::consts::FRAC_PI_2;
 
 /// Peskin's four-point kernel `IB_4` (Peskin 2002, Acta Numerica 11:479-517). C^1.
@@ -44,16 +44,40 @@ impl Kernel<4> for Peskin4 {
     #[inline(always)]
     fn weights(x: f64) -> (i64, [f64; 4]) {
         let (fl, r) = floor_split(x);
-        let t = 2.0 * r - 1.0;
-        let q = (2.0 - t * t).sqrt();
-        let w = [
-            (3.0 - 2.0 * r - q) * 0.125,
-            (3.0 - 2.0 * r + q) * 0.125,
-            (1.0 + 2.0 * r + q) * 0.125,
-            (1.0 + 2.0 * r - q) * 0.125,
-        ];
-        (fl.wrapping_sub(1), w)
+        (fl.wrapping_sub(1), peskin4_weights(r, peskin4_root(r)))
     }
+
+    #[inline(always)]
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; 4]; L]) {
+        let (i0, r) = floor_split_lanes(x, -1);
+        let mut q = [0.0; L];
+        for l in 0..L {
+            q[l] = peskin4_root(r[l]);
+        }
+        let mut w = [[0.0; 4]; L];
+        for l in 0..L {
+            w[l] = peskin4_weights(r[l], q[l]);
+        }
+        (i0, w)
+    }
+}
+
+/// The one square root of IB4's weights at fraction `r`: `sqrt(1 + 4r - 4r^2)`.
+#[inline(always)]
+fn peskin4_root(r: f64) -> f64 {
+    let t = 2.0 * r - 1.0;
+    (2.0 - t * t).sqrt()
+}
+
+/// IB4's four weights at fraction `r` from `q = peskin4_root(r)`.
+#[inline(always)]
+fn peskin4_weights(r: f64, q: f64) -> [f64; 4] {
+    [
+        (3.0 - 2.0 * r - q) * 0.125,
+        (3.0 - 2.0 * r + q) * 0.125,
+        (1.0 + 2.0 * r + q) * 0.125,
+        (1.0 + 2.0 * r - q) * 0.125,
+    ]
 }
 
 /// Roma, Peskin and Berger's three-point kernel `IB_3` (JCP 153 (1999) 509-534). C^1.
