@@ -230,6 +230,14 @@ pub(crate) fn mean(a: f64, b: f64) -> f64 {
     0.5 * (a + b)
 }
 
+/// How the term of direction `b` enters an output value: the first (`b = 0`) is written, the
+/// others are added, so the output needs no zeroing pass.
+#[inline(always)]
+fn accumulate(b: usize) -> impl Fn(&mut f64, f64) + Copy {
+    let first = b == 0;
+    move |o, t| *o = if first { t } else { *o + t }
+}
+
 /// The row-wise sweep of a periodic grid.
 struct RowSweep<'a, const D: usize> {
     grid: &'a Grid<D>,
@@ -267,15 +275,15 @@ fn advect<const D: usize>(
         for (a, oa) in outs.iter_mut().enumerate() {
             let ua = u.component(a).as_slice();
             let orow = &mut oa.as_mut_slice()[start..start + n];
-            orow.fill(0.0);
             let (zero, ma) = ([0; D], unit(a, -1));
             for b in 0..D {
+                let put = accumulate(b);
                 let (pb, mb) = (unit(b, 1), unit(b, -1));
                 let ins = [row(ua, mb), row(ua, zero), row(ua, pb)];
                 if b == a {
                     row_apply(bnd, orow, ins, |o, [um, u0, up]| {
                         let (vm, vp) = (mean(um, u0), mean(u0, up));
-                        *o += term(vm, vp, um, u0, up);
+                        put(o, term(vm, vp, um, u0, up));
                     });
                 } else {
                     let ub = u.component(b).as_slice();
@@ -290,7 +298,7 @@ fn advect<const D: usize>(
                     ];
                     row_apply(bnd, orow, ins, |o, [um, u0, up, v0, vma, vb, vbma]| {
                         let (vm, vp) = (mean(v0, vma), mean(vb, vbma));
-                        *o += term(vm, vp, um, u0, up);
+                        put(o, term(vm, vp, um, u0, up));
                     });
                 }
             }
@@ -316,9 +324,9 @@ fn advect_flux<const D: usize>(
         for (a, oa) in outs.iter_mut().enumerate() {
             let ua = u.component(a).as_slice();
             let orow = &mut oa.as_mut_slice()[start..start + n];
-            orow.fill(0.0);
             let (zero, ma) = ([0; D], unit(a, -1));
             for b in 0..D {
+                let put = accumulate(b);
                 let s: [_; 5] = std::array::from_fn(|q| row(ua, unit(b, q as isize - 2)));
                 let pb = unit(b, 1);
                 let diff = move |vm, vp, [m2, m1, u0, p1, p2]: [f64; 5]| {
@@ -326,7 +334,7 @@ fn advect_flux<const D: usize>(
                 };
                 if b == a {
                     row_apply(bnd, orow, s, |o, us: [f64; 5]| {
-                        *o += diff(mean(us[1], us[2]), mean(us[2], us[3]), us);
+                        put(o, diff(mean(us[1], us[2]), mean(us[2], us[3]), us));
                     });
                 } else {
                     let ub = u.component(b).as_slice();
@@ -346,7 +354,7 @@ fn advect_flux<const D: usize>(
                         orow,
                         ins,
                         |o, [m2, m1, u0, p1, p2, v0, vma, vb, vbma]| {
-                            *o += diff(mean(v0, vma), mean(vb, vbma), [m2, m1, u0, p1, p2]);
+                            put(o, diff(mean(v0, vma), mean(vb, vbma), [m2, m1, u0, p1, p2]));
                         },
                     );
                 }

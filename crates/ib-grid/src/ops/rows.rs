@@ -156,11 +156,33 @@ pub(crate) fn row_apply<const K: usize>(
     for w in &win {
         assert_eq!(w.len(), inner.len());
     }
-    for j in 0..m {
+    // Fixed-length blocks of `LANES` points: the block loop has a known trip count, so the
+    // compiler packs the points of a block into vector lanes (a plain loop over `j` was
+    // compiled one point at a time). The arithmetic per point is unchanged.
+    let blocks = m / LANES;
+    for (c, o) in inner.chunks_exact_mut(LANES).enumerate() {
+        let o: &mut [f64; LANES] = o.try_into().expect("chunks are LANES long");
+        let j0 = c * LANES;
+        // Copies: with the block's inputs and output in locals, no store can alias a load.
+        let v: [[f64; LANES]; K] = std::array::from_fn(|q| {
+            win[q][j0..j0 + LANES]
+                .try_into()
+                .expect("windows are as long as the row")
+        });
+        let mut res = *o;
+        for l in 0..LANES {
+            f(&mut res[l], std::array::from_fn(|q| v[q][l]));
+        }
+        *o = res;
+    }
+    for j in blocks * LANES..m {
         let v = std::array::from_fn(|q| win[q][j]);
         f(&mut inner[j], v);
     }
 }
+
+/// Points per block of the interior loop of [`row_apply`].
+const LANES: usize = 4;
 
 #[cfg(test)]
 mod tests {
