@@ -6,21 +6,23 @@ use crate::solver::FluidSolver;
 use crate::spectral::RealFftNd;
 use crate::state::{FluidState, Forcing, StepInfo};
 use crate::symbols::Symbols;
-use ib_grid::ops::{advection, divergence_rows, laplacian_face_rows};
+use ib_grid::ops::{advection, divergence, laplacian_face_row};
 use ib_grid::{Boundary, CellField, FaceVector, Grid, Location};
+use rayon::prelude::*;
 use rustfft::num_complex::Complex;
 
 /// Relative tolerance of the zero-sum check of a volume source: `|sum s| <= tol * sum |s|`.
 pub const SOURCE_BALANCE_TOLERANCE: f64 = 1e-10;
 
-/// Fourier-space workspace: plans, symbols, one real row of scratch and the half spectra.
+/// Fourier-space workspace: plans, symbols, the half spectra and the divergence of the check.
 struct Spectral<const D: usize> {
     fft: RealFftNd<D>,
     symbols: Symbols<D>,
-    row: Vec<f64>,
     spec_u: [Vec<Complex<f64>>; D],
     spec_p: Vec<Complex<f64>>,
     scale: f64,
+    /// The divergence of the new velocity, for the check.
+    div: CellField<D>,
 }
 
 /// One explicit advection contribution `-rho * coef * N` to the right-hand side.
@@ -35,10 +37,10 @@ impl<const D: usize> Spectral<D> {
         Self {
             symbols: Symbols::new(n, grid.h(), hs),
             fft,
-            row: vec![0.0; grid.n()[D - 1]],
             spec_u: std::array::from_fn(|_| vec![Complex::default(); len]),
             spec_p: vec![Complex::default(); len],
             scale: 1.0 / grid.cell_count() as f64,
+            div: CellField::zeros(grid),
         }
     }
 
@@ -58,53 +60,44 @@ impl<const D: usize> Spectral<D> {
         let (a_impl, a_expl) = (a0 + 0.5 * params.drag, a0 - 0.5 * params.drag);
         let nl = self.fft.row_len();
         for d in 0..D {
-            let ud = u.component(d).as_slice();
+            let ud = u.component(d);
+            let us = ud.as_slice();
             let body = forcing.body[d];
             let f = forcing.force.map(|f| f.component(d).as_slice());
             let n = adv.map(|t| t.map(|(c, n)| (-params.rho * c, n.component(d).as_slice())));
-            let (fft, spec) = (&mut self.fft, &mut self.spec_u[d]);
             // Each row of the right-hand side is assembled while its Laplacian is in cache and
             // transformed at once: one pass over memory per component.
-            let mut finish_row = |start: usize, r: &mut [f64], lap: bool| {
-                let span = start..start + nl;
-                let ub = &ud[span.clone()];
-                if lap {
-                    for (r, &u) in r.iter_mut().zip(ub) {
-                        *r = b * *r + a_expl * u + body;
+            self.fft.forward_rows(&mut self.spec_u[d], |r, row| {
+                let span = r * nl..(r + 1) * nl;
+                let ub = &us[span.clone()];
+                if b != 0.0 {
+                    laplacian_face_row(grid, ud, r, row);
+                    for (x, &u) in row.iter_mut().zip(ub) {
+                        *x = b * *x + a_expl * u + body;
                     }
                 } else {
-                    for (r, &u) in r.iter_mut().zip(ub) {
-                        *r = a_expl * u + body;
+                    for (x, &u) in row.iter_mut().zip(ub) {
+                        *x = a_expl * u + body;
                     }
                 }
                 if let Some(f) = f {
-                    for (r, &f) in r.iter_mut().zip(&f[span.clone()]) {
-                        *r += f;
+                    for (x, &f) in row.iter_mut().zip(&f[span.clone()]) {
+                        *x += f;
                     }
                 }
                 for (c, n) in n.iter().flatten() {
-                    for (r, &n) in r.iter_mut().zip(&n[span.clone()]) {
-                        *r += c * n;
+                    for (x, &n) in row.iter_mut().zip(&n[span.clone()]) {
+                        *x += c * n;
                     }
                 }
-                fft.forward_row(start / nl, r, spec);
-            };
-            if b != 0.0 {
-                laplacian_face_rows(grid, u.component(d), &mut self.row, |start, r| {
-                    finish_row(start, r, true)
-                });
-            } else {
-                for start in (0..ud.len()).step_by(nl) {
-                    finish_row(start, &mut self.row, false);
-                }
-            }
+            });
             self.fft.forward_axes(&mut self.spec_u[d]);
         }
         if let Some(s) = forcing.source {
-            for (r, chunk) in s.as_slice().chunks_exact(nl).enumerate() {
-                self.row.copy_from_slice(chunk);
-                self.fft.forward_row(r, &mut self.row, &mut self.spec_p);
-            }
+            let s = s.as_slice();
+            self.fft.forward_rows(&mut self.spec_p, |r, row| {
+                row.copy_from_slice(&s[r * nl..(r + 1) * nl])
+            });
             self.fft.forward_axes(&mut self.spec_p);
         }
         self.symbols.solve(
@@ -115,6 +108,27 @@ impl<const D: usize> Spectral<D> {
             b,
             self.scale,
         );
+    }
+
+    /// `max |D u - s|` over the cells (`s = 0` without a source), through `self.div`.
+    fn max_div(&mut self, grid: &Grid<D>, u: &FaceVector<D>, source: Option<&CellField<D>>) -> f64 {
+        divergence(grid, u, &mut self.div);
+        let div = self.div.as_slice();
+        match source {
+            Some(s) => div
+                .par_chunks(CHECK_BLOCK)
+                .zip(s.as_slice().par_chunks(CHECK_BLOCK))
+                .map(|(d, s)| {
+                    d.iter()
+                        .zip(s)
+                        .fold(0.0f64, |m, (d, s)| m.max((d - s).abs()))
+                })
+                .reduce(|| 0.0, f64::max),
+            None => div
+                .par_chunks(CHECK_BLOCK)
+                .map(|d| abs_max_sum(d).0)
+                .reduce(|| 0.0, f64::max),
+        }
     }
 
     /// Transforms the solved spectra back into `u` (and `p`).
@@ -178,9 +192,18 @@ impl<const D: usize> Spectral<D> {
 ///
 /// # Memory
 ///
-/// Plans, symbol tables and every buffer (one real row-major scratch array, `D + 1` half spectra,
-/// the advection and predictor fields, one cell field for the divergence check) are allocated in
-/// [`new`](Self::new); `step` allocates nothing.
+/// Plans, symbol tables and every buffer (`D + 1` half spectra, per-thread rows and FFT
+/// scratch, the advection and predictor fields, one cell field for the divergence check) are
+/// allocated in [`new`](Self::new) (the per-thread ones on the first step in a larger pool);
+/// `step` allocates only the short lists of row slices of the parallel strided FFT passes.
+///
+/// # Threads
+///
+/// Every pass of the step (advection, the right-hand side with its row transforms, the strided
+/// transforms, the per-mode solve, the inverse, the checks) runs on the current rayon pool, split
+/// into blocks of whole rows or lines. No value is computed differently for a different split,
+/// and the reductions of the checks are maxima (exact in any order) over fixed blocks, so the
+/// step is bit-identical for any number of threads.
 pub struct PeriodicFftSolver<const D: usize> {
     grid: Grid<D>,
     params: FluidParams,
@@ -363,16 +386,7 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
         if !finite {
             return Err(FluidError::NonFinite { what: "velocity" });
         }
-        let mut max_div = 0.0f64;
-        let source = forcing.source.map(|s| s.as_slice());
-        divergence_rows(g, &state.u, &mut self.spectral.row, |start, div| {
-            if let Some(s) = source {
-                for (d, s) in div.iter_mut().zip(&s[start..]) {
-                    *d -= s;
-                }
-            }
-            max_div = max_div.max(abs_max_sum(div).0);
-        });
+        let max_div = self.spectral.max_div(g, &state.u, forcing.source);
         Ok(StepInfo {
             max_div,
             max_velocity,
@@ -383,15 +397,26 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
     }
 }
 
+/// Values per task of the parallel reductions of the checks. Fixed, so that the blocks (and
+/// which sums could overflow) do not depend on the number of threads; the maximum itself is
+/// exact in any order.
+const CHECK_BLOCK: usize = 1 << 14;
+
 /// `max |u_d|` over all faces, and whether every value is finite.
 fn max_abs_finite<const D: usize>(u: &FaceVector<D>) -> (f64, bool) {
-    let (mut m, mut sum) = (0.0f64, 0.0);
+    let mut out = (0.0f64, true);
     for c in u.components() {
-        let (cm, cs) = abs_max_sum(c.as_slice());
-        m = m.max(cm);
-        sum += cs;
+        let (m, ok) = c
+            .as_slice()
+            .par_chunks(CHECK_BLOCK)
+            .map(|c| {
+                let (m, s) = abs_max_sum(c);
+                (m, s.is_finite())
+            })
+            .reduce(|| (0.0, true), |a, b| (a.0.max(b.0), a.1 && b.1));
+        out = (out.0.max(m), out.1 && ok);
     }
-    (m, sum.is_finite())
+    out
 }
 
 /// `(max |x|, sum |x|)`, in independent lanes so that the loop vectorizes (`f64::max` would
@@ -415,4 +440,86 @@ fn abs_max_sum(x: &[f64]) -> (f64, f64) {
         s[i] += a;
     }
     (m.iter().fold(0.0, |a, &b| a.max(b)), s.iter().sum())
+}
+
+/// A profile of one step's phases (not a check: it prints times). Run with
+/// `cargo test --release -p ib-ns --lib phase_profile -- --ignored --nocapture`, under
+/// `RAYON_NUM_THREADS=1|2` and, on a shared machine, `chrt -f 1`.
+#[cfg(test)]
+mod phase_profile {
+    use super::*;
+    use crate::Advection;
+    use ib_grid::ops::AdvectionForm;
+    use std::time::Instant;
+
+    fn profile<const D: usize>(n: usize) {
+        let g = Grid::<D>::periodic([n; D], 0.01, [0.0; D]).unwrap();
+        let params = FluidParams {
+            rho: 1.0,
+            mu: 0.01,
+            advection: Advection::SkewSymmetric,
+            drag: 0.0,
+        };
+        let u = FaceVector::from_fn(&g, |x| {
+            std::array::from_fn(|d| (x[(d + 1) % D] * 3.0).sin())
+        });
+        let f = FaceVector::from_fn(&g, |x| std::array::from_fn(|d| (x[d] * 2.0).cos()));
+        let (mut adv, mut out) = (FaceVector::zeros(&g), FaceVector::zeros(&g));
+        let mut p = CellField::zeros(&g);
+        let mut sp = Spectral::new(&g);
+        let forcing = Forcing {
+            force: Some(&f),
+            ..Forcing::none()
+        };
+        const NAMES: [&str; 7] = [
+            "advection",
+            "rhs rows + row FFTs + strided FFTs + solve",
+            "strided FFTs (forward, again)",
+            "solve (again)",
+            "inverse u",
+            "inverse p",
+            "checks",
+        ];
+        let reps = 10;
+        let mut t = [0.0f64; 7];
+        for _ in 0..reps {
+            let mut stamps = [Instant::now(); 8];
+            advection(&g, &u, AdvectionForm::SkewSymmetric, &mut adv);
+            stamps[1] = Instant::now();
+            let terms = [Some((1.5, &adv)), Some((-0.5, &adv))];
+            sp.forward_rhs(&g, &params, &u, terms, &forcing, 0.01);
+            stamps[2] = Instant::now();
+            for d in 0..D {
+                sp.fft.forward_axes(&mut sp.spec_u[d]);
+            }
+            stamps[3] = Instant::now();
+            sp.symbols
+                .solve(&mut sp.spec_u, &mut sp.spec_p, false, 1.0, 0.1, 1.0);
+            stamps[4] = Instant::now();
+            for d in 0..D {
+                sp.fft
+                    .inverse(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice());
+            }
+            stamps[5] = Instant::now();
+            sp.fft.inverse(&mut sp.spec_p, p.as_mut_slice());
+            stamps[6] = Instant::now();
+            std::hint::black_box(max_abs_finite(&out));
+            std::hint::black_box(sp.max_div(&g, &out, None));
+            stamps[7] = Instant::now();
+            for i in 0..7 {
+                t[i] += (stamps[i + 1] - stamps[i]).as_secs_f64() * 1e3 / reps as f64;
+            }
+        }
+        eprintln!("{n}^{D}, {} threads:", rayon::current_num_threads());
+        for (name, t) in NAMES.iter().zip(t) {
+            eprintln!("  {name:<44} {t:8.2} ms");
+        }
+    }
+
+    #[test]
+    #[ignore = "a profile, not a check"]
+    fn phases() {
+        profile::<2>(512);
+        profile::<3>(128);
+    }
 }

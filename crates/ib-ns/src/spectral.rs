@@ -6,7 +6,7 @@
 //! `[n_0, ..., n_{D-2}, m]`. Lines along a strided axis are gathered, a block of neighbouring
 //! lines at a time, into a contiguous buffer, transformed together and scattered back.
 //!
-//! The strided passes and the inverse's row pass run on the current rayon pool: the lines are
+//! Every pass (the row passes and the strided ones) runs on the current rayon pool: the lines are
 //! dealt out to one task per thread (whole slabs when there are enough of them, otherwise
 //! ranges of columns), each with its own scratch, kept between calls. Every line is
 //! transformed by the same plan from the same values whatever the split, so the result is
@@ -34,14 +34,14 @@ pub(crate) struct RealFftNd<const D: usize> {
     /// Forward and inverse complex plans of the axes `0..D-1`.
     fwd: Vec<Arc<dyn Fft<f64>>>,
     inv: Vec<Arc<dyn Fft<f64>>>,
-    scratch: Vec<Complex<f64>>,
     /// Per-thread scratch of the parallel passes.
     work: Vec<Work>,
 }
 
-/// One task's buffers: the gathered lines and the FFT scratch.
+/// One task's buffers: a real row, the gathered lines and the FFT scratch.
 #[derive(Clone)]
 struct Work {
+    row: Vec<f64>,
     lines: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
 }
@@ -73,9 +73,9 @@ impl<const D: usize> RealFftNd<D> {
             c2r,
             fwd,
             inv,
-            scratch: vec![Complex::default(); scratch_len],
             work: vec![
                 Work {
+                    row: vec![0.0; nl],
                     lines: vec![Complex::default(); lines_len],
                     scratch: vec![Complex::default(); scratch_len],
                 };
@@ -109,14 +109,33 @@ impl<const D: usize> RealFftNd<D> {
         self.shape[D - 1]
     }
 
-    /// First half of a forward transform: the real FFT of one row `input` (destroyed) into
-    /// row `r` of the half spectrum `output`. Every row must be done before
-    /// [`forward_axes`](Self::forward_axes).
-    pub(crate) fn forward_row(&mut self, r: usize, input: &mut [f64], output: &mut [Complex<f64>]) {
+    /// First half of a forward transform: for every row `r` of the real array, `fill(r, row)`
+    /// writes the row (of length [`row_len`](Self::row_len)) and its real FFT goes into row
+    /// `r` of the half spectrum `output`. The rows are dealt out to one task per thread of the
+    /// current pool in contiguous ranges; each row is filled and transformed by the same calls
+    /// whatever the split. [`forward_axes`](Self::forward_axes) must follow.
+    pub(crate) fn forward_rows(
+        &mut self,
+        output: &mut [Complex<f64>],
+        fill: impl Fn(usize, &mut [f64]) + Sync,
+    ) {
+        assert_eq!(output.len(), self.half_len());
         let m = self.half_shape[D - 1];
-        self.r2c
-            .process_with_scratch(input, &mut output[r * m..(r + 1) * m], &mut self.scratch)
-            .expect("row lengths are fixed when the plans are made");
+        let rows = output.len() / m;
+        let r2c = self.r2c.clone();
+        let work = self.work();
+        let per = rows.div_ceil(work.len()).max(1);
+        output
+            .par_chunks_mut(per * m)
+            .zip(work.par_iter_mut())
+            .enumerate()
+            .for_each(|(t, (ys, w))| {
+                for (k, y) in ys.chunks_exact_mut(m).enumerate() {
+                    fill(t * per + k, &mut w.row);
+                    r2c.process_with_scratch(&mut w.row, y, &mut w.scratch)
+                        .expect("row lengths are fixed when the plans are made");
+                }
+            });
     }
 
     /// Second half of a forward transform: the complex FFTs along every axis but the last.
@@ -129,15 +148,14 @@ impl<const D: usize> RealFftNd<D> {
         }
     }
 
-    /// Forward transform of `input` (destroyed) into `output`.
+    /// Forward transform of `input` into `output`.
     #[cfg(test)]
-    pub(crate) fn forward(&mut self, input: &mut [f64], output: &mut [Complex<f64>]) {
+    pub(crate) fn forward(&mut self, input: &[f64], output: &mut [Complex<f64>]) {
         let nl = self.shape[D - 1];
         assert_eq!(input.len(), self.shape.iter().product::<usize>());
-        assert_eq!(output.len(), self.half_len());
-        for (r, x) in input.chunks_exact_mut(nl).enumerate() {
-            self.forward_row(r, x, output);
-        }
+        self.forward_rows(output, |r, row| {
+            row.copy_from_slice(&input[r * nl..(r + 1) * nl])
+        });
         self.forward_axes(output);
     }
 
@@ -273,8 +291,7 @@ mod tests {
             .collect();
         let mut f = RealFftNd::new(shape);
         let mut spec = vec![Complex::default(); f.half_len()];
-        let mut work = x.clone();
-        f.forward(&mut work, &mut spec);
+        f.forward(&x, &mut spec);
         let hs = f.half_shape();
         for (lin, s) in spec.iter().enumerate() {
             let k = ib_grid::multi_index(hs, lin);
@@ -310,10 +327,10 @@ mod tests {
                 .unwrap();
             pool.install(|| {
                 let n: usize = shape.iter().product();
-                let mut x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 113) as f64 / 7.0).collect();
+                let x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 113) as f64 / 7.0).collect();
                 let mut f = RealFftNd::new(shape);
                 let mut spec = vec![Complex::default(); f.half_len()];
-                f.forward(&mut x, &mut spec);
+                f.forward(&x, &mut spec);
                 let bits = spec
                     .iter()
                     .flat_map(|c| [c.re.to_bits(), c.im.to_bits()])

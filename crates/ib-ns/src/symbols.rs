@@ -21,8 +21,15 @@
 //! The `k = 0` mode keeps `u = r / (rho/dt)`: the mean velocity is never projected, it changes
 //! only by the mean force, and the pressure has zero mean.
 
+use rayon::prelude::*;
 use rustfft::num_complex::Complex;
 use std::f64::consts::PI;
+
+/// Modes per block of the parallel solve (about 256 KiB of each spectrum).
+const BLOCK_MODES: usize = 1 << 14;
+
+/// A block of rows of the solve: its first row and its part of each spectrum.
+type Block<'a, const D: usize> = (usize, [&'a mut [Complex<f64>]; D], &'a mut [Complex<f64>]);
 
 /// Per-axis symbol tables over the half-spectrum index range of each axis.
 pub(crate) struct Symbols<const D: usize> {
@@ -83,6 +90,42 @@ impl<const D: usize> Symbols<D> {
         let hs = self.half_shape;
         let m = hs[D - 1];
         let rows: usize = hs[..D - 1].iter().product();
+        // Blocks of whole rows, solved on the current rayon pool in any order: every mode is
+        // solved by the same arithmetic whatever the split, so the result does not depend on
+        // the number of threads.
+        let block = BLOCK_MODES.div_ceil(m).max(1);
+        let blocks = rows.div_ceil(block);
+        let mut us = u.each_mut().map(|v| v.chunks_mut(block * m));
+        let mut ps = p.chunks_mut(block * m);
+        let items = (0..blocks).map(move |k| {
+            let ub = us
+                .each_mut()
+                .map(|it| it.next().expect("one chunk per block"));
+            (k * block, ub, ps.next().expect("one chunk per block"))
+        });
+        let solve =
+            |(r0, ub, pb): Block<'_, D>| self.solve_rows(r0, ub, pb, with_source, a0, b, scale);
+        if blocks > 1 {
+            items.par_bridge().for_each(solve);
+        } else {
+            items.for_each(solve);
+        }
+    }
+
+    /// [`solve`](Self::solve) for the rows `r0 ..` of the half spectrum that `u` and `p` hold.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_rows(
+        &self,
+        r0: usize,
+        mut u: [&mut [Complex<f64>]; D],
+        p: &mut [Complex<f64>],
+        with_source: bool,
+        a0: f64,
+        b: f64,
+        scale: f64,
+    ) {
+        let hs = self.half_shape;
+        let m = hs[D - 1];
         let last = D - 1;
         let (lam_l, div_l, grad_l) = (
             &self.lambda[last][..m],
@@ -90,7 +133,13 @@ impl<const D: usize> Symbols<D> {
             &self.grad[last][..m],
         );
         let mut outer = [0usize; D];
-        for r in 0..rows {
+        let mut rest = r0;
+        for d in (0..last).rev() {
+            outer[d] = rest % hs[d];
+            rest /= hs[d];
+        }
+        for q in 0..p.len() / m {
+            let r = r0 + q;
             let mut lam_o = 0.0;
             let mut dsym = [Complex::default(); D];
             let mut gsym = [Complex::default(); D];
@@ -99,7 +148,7 @@ impl<const D: usize> Symbols<D> {
                 dsym[d] = self.div[d][outer[d]];
                 gsym[d] = self.grad[d][outer[d]];
             }
-            let span = r * m..(r + 1) * m;
+            let span = q * m..(q + 1) * m;
             let mut urow = u.each_mut().map(|v| &mut v[span.clone()]);
             let prow = &mut p[span.clone()];
             // The k = 0 mode (lambda = 0) only occurs at the start of row 0.

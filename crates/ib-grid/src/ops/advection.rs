@@ -199,11 +199,11 @@ pub(crate) fn check_pair<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, out:
 /// path implement it, so the formulas of the forms are written once, in [`with_term`].
 pub(crate) trait Sweep {
     /// Runs the loop with the point formula `term`.
-    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy);
+    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy + Sync);
 
     /// Runs the loop of a flux form: `N_a[i] = sum_b (flux(V+, [u_(-1), u_0, u_1, u_2]) -
     /// flux(V-, [u_(-2), u_(-1), u_0, u_1])) * ih` with `u_k = u_a[i + k e_b]`.
-    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy, ih: f64);
+    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy + Sync, ih: f64);
 }
 
 /// Runs `sweep` with the point formula of `form` on a grid of spacing `h`.
@@ -247,12 +247,12 @@ struct RowSweep<'a, const D: usize> {
 
 impl<const D: usize> Sweep for RowSweep<'_, D> {
     #[inline(always)]
-    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy) {
+    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy + Sync) {
         advect(self.grid, self.u, self.out, term);
     }
 
     #[inline(always)]
-    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy, ih: f64) {
+    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy + Sync, ih: f64) {
         advect_flux(self.grid, self.u, self.out, flux, ih);
     }
 }
@@ -262,19 +262,16 @@ fn advect<const D: usize>(
     grid: &Grid<D>,
     u: &FaceVector<D>,
     out: &mut FaceVector<D>,
-    term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+    term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy + Sync,
 ) {
-    // All components share one shape on a periodic grid; one sweep over the rows computes every
-    // output component, so each input row is brought into cache once per sweep.
+    // All components share one shape on a periodic grid; each output component is one
+    // parallel sweep over its rows.
     let rows = Rows::new(grid, out.component(0).shape());
     let bnd = rows.last_boundary();
-    let n = rows.len();
-    let outs = out.components_mut();
-    rows.for_each(|outer, start| {
-        let row = |x, s| rows.row(x, outer, s);
-        for (a, oa) in outs.iter_mut().enumerate() {
-            let ua = u.component(a).as_slice();
-            let orow = &mut oa.as_mut_slice()[start..start + n];
+    for (a, oa) in out.components_mut().iter_mut().enumerate() {
+        let ua = u.component(a).as_slice();
+        rows.par_for_each_mut(oa.as_mut_slice(), |outer, _, orow| {
+            let row = |x, s| rows.row(x, outer, s);
             let (zero, ma) = ([0; D], unit(a, -1));
             for b in 0..D {
                 let put = accumulate(b);
@@ -302,8 +299,8 @@ fn advect<const D: usize>(
                     });
                 }
             }
-        }
-    });
+        });
+    }
 }
 
 /// The row sweep of a flux form: five samples of `u_a` along each direction `b`.
@@ -312,18 +309,15 @@ fn advect_flux<const D: usize>(
     grid: &Grid<D>,
     u: &FaceVector<D>,
     out: &mut FaceVector<D>,
-    flux: impl Fn(f64, [f64; 4]) -> f64 + Copy,
+    flux: impl Fn(f64, [f64; 4]) -> f64 + Copy + Sync,
     ih: f64,
 ) {
     let rows = Rows::new(grid, out.component(0).shape());
     let bnd = rows.last_boundary();
-    let n = rows.len();
-    let outs = out.components_mut();
-    rows.for_each(|outer, start| {
-        let row = |x, s| rows.row(x, outer, s);
-        for (a, oa) in outs.iter_mut().enumerate() {
-            let ua = u.component(a).as_slice();
-            let orow = &mut oa.as_mut_slice()[start..start + n];
+    for (a, oa) in out.components_mut().iter_mut().enumerate() {
+        let ua = u.component(a).as_slice();
+        rows.par_for_each_mut(oa.as_mut_slice(), |outer, _, orow| {
+            let row = |x, s| rows.row(x, outer, s);
             let (zero, ma) = ([0; D], unit(a, -1));
             for b in 0..D {
                 let put = accumulate(b);
@@ -359,6 +353,6 @@ fn advect_flux<const D: usize>(
                     );
                 }
             }
-        }
-    });
+        });
+    }
 }

@@ -64,11 +64,9 @@ pub fn divergence<const D: usize>(grid: &Grid<D>, u: &FaceVector<D>, out: &mut C
         check_face(grid, u.component(d));
     }
     let rows = Rows::new(grid, out.shape());
-    let n = rows.len();
     let ih = 1.0 / grid.h();
-    let o = out.as_mut_slice();
-    rows.for_each(|outer, start| {
-        divergence_row(&rows, u, outer, start, ih, &mut o[start..start + n]);
+    rows.par_for_each_mut(out.as_mut_slice(), |outer, start, orow| {
+        divergence_row(&rows, u, outer, start, ih, orow);
     });
 }
 

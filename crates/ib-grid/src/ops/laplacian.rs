@@ -59,10 +59,9 @@ fn laplacian_row<const D: usize>(
 
 fn laplacian_slice<const D: usize>(grid: &Grid<D>, shape: [usize; D], x: &[f64], o: &mut [f64]) {
     let rows = Rows::new(grid, shape);
-    let n = rows.len();
     let ih2 = 1.0 / (grid.h() * grid.h());
-    rows.for_each(|outer, start| {
-        laplacian_row(&rows, x, outer, start, ih2, &mut o[start..start + n]);
+    rows.par_for_each_mut(o, |outer, start, orow| {
+        laplacian_row(&rows, x, outer, start, ih2, orow);
     });
 }
 
@@ -116,39 +115,35 @@ pub fn laplacian_vector<const D: usize>(
     }
 }
 
-/// Computes the Laplacian of the face field `x` one row (a run along the last, contiguous
-/// axis) at a time into `row`, and calls `visit(start, row)` after each, `start` being the
-/// linear offset of the row in the field. Rows come in memory order.
+/// Writes the Laplacian of the face field `x` along row `r` into `out`: the values at linear
+/// offsets `r n .. (r + 1) n` of the field, `n` the length of the last (contiguous) axis.
 ///
 /// This lets a caller consume the Laplacian while it is still in cache (a solver assembling a
-/// right-hand side row by row, say) instead of storing and re-reading a whole field. It serves
-/// the periodic (FFT) solver only.
+/// right-hand side row by row, on several threads, say) instead of storing and re-reading a
+/// whole field. It serves the periodic (FFT) solver only.
 ///
 /// # Panics
 /// If some axis of `grid` is bounded (use [`laplacian_face`] there), if `x` does not have the
-/// face shape of `grid` or if `row` is not as long as a row.
+/// face shape of `grid`, if `r` is not a row of it or if `out` is not as long as a row.
 #[track_caller]
-pub fn laplacian_face_rows<const D: usize>(
+pub fn laplacian_face_row<const D: usize>(
     grid: &Grid<D>,
     x: &FaceField<D>,
-    row: &mut [f64],
-    mut visit: impl FnMut(usize, &mut [f64]),
+    r: usize,
+    out: &mut [f64],
 ) {
     assert!(
         grid.is_periodic(),
-        "laplacian_face_rows runs on fully periodic grids only; use laplacian_face"
+        "laplacian_face_row runs on fully periodic grids only; use laplacian_face"
     );
     check_face(grid, x);
     let rows = Rows::new(grid, x.shape());
-    assert_eq!(
-        row.len(),
-        rows.len(),
-        "laplacian_face_rows: row buffer length"
+    let n = rows.len();
+    assert_eq!(out.len(), n, "laplacian_face_row: row buffer length");
+    assert!(
+        (r + 1) * n <= x.as_slice().len(),
+        "laplacian_face_row: row {r} is not a row of the field"
     );
     let ih2 = 1.0 / (grid.h() * grid.h());
-    let xs = x.as_slice();
-    rows.for_each(|outer, start| {
-        laplacian_row(&rows, xs, outer, start, ih2, row);
-        visit(start, row);
-    });
+    laplacian_row(&rows, x.as_slice(), rows.outer_of(r), r * n, ih2, out);
 }

@@ -40,7 +40,7 @@
 //! (the gradient `-+2 p / h`, consistent with `p = 0` on the boundary). The divergence,
 //! advection, the vorticity and [`face_to_cell`] read the stored boundary faces. The energy and
 //! inner product weigh those faces 1/2 (trapezoid rule). [`divergence_rows`] and
-//! [`laplacian_face_rows`] serve the periodic FFT solver and panic on a bounded grid.
+//! [`laplacian_face_row`] serve the periodic FFT solver and panic on a bounded grid.
 //!
 //! ## Identities
 //!
@@ -68,7 +68,7 @@ pub use advection::{AdvectionForm, advection};
 pub use average::face_to_cell;
 pub use diff::{divergence, divergence_rows, gradient};
 pub use energy::{inner_product, kinetic_energy, momentum};
-pub use laplacian::{laplacian_cell, laplacian_face, laplacian_face_rows, laplacian_vector};
+pub use laplacian::{laplacian_cell, laplacian_face, laplacian_face_row, laplacian_vector};
 pub use vorticity::{vorticity, vorticity_components};
 
 use crate::field::{CellField, FaceField};

@@ -12,6 +12,11 @@
 //! periodic grids only; grids with a bounded axis go through [`super::general`].
 
 use crate::grid::{Boundary, Grid, strides};
+use rayon::prelude::*;
+
+/// Values per block of [`Rows::par_for_each_mut`]: 128 KiB, enough work to pay for a task
+/// and small enough to balance two to a few dozen threads on the grids of interest.
+pub(crate) const BLOCK: usize = 1 << 14;
 
 /// Wraps index `i + s` on an axis of `n` points with boundary `b` (`|s| <= n`).
 #[inline]
@@ -95,6 +100,53 @@ impl<const D: usize> Rows<D> {
                 outer[d] = 0;
             }
         }
+    }
+
+    /// The outer index of row `r` (`outer[D - 1]` is 0): the inverse of `start / len`.
+    #[inline]
+    pub(crate) fn outer_of(&self, mut r: usize) -> [usize; D] {
+        let mut outer = [0usize; D];
+        for d in (0..D - 1).rev() {
+            outer[d] = r % self.shape[d];
+            r /= self.shape[d];
+        }
+        outer
+    }
+
+    /// Calls `f(outer, start, row)` for every row of `out` (an array of this shape), on the
+    /// current rayon pool: blocks of about [`BLOCK`] values, each block's rows in memory order.
+    /// Every row is computed by the same call whatever the split, so a result that depends
+    /// only on `(outer, start)` and the inputs is the same for any number of threads. Arrays
+    /// under `2 BLOCK` values run on the calling thread.
+    pub(crate) fn par_for_each_mut(
+        &self,
+        out: &mut [f64],
+        f: impl Fn([usize; D], usize, &mut [f64]) + Sync,
+    ) {
+        let n = self.len();
+        if n == 0 {
+            return;
+        }
+        let run = |first: usize, block: &mut [f64]| {
+            let mut outer = self.outer_of(first);
+            for (k, row) in block.chunks_exact_mut(n).enumerate() {
+                f(outer, (first + k) * n, row);
+                for d in (0..D - 1).rev() {
+                    outer[d] += 1;
+                    if outer[d] < self.shape[d] {
+                        break;
+                    }
+                    outer[d] = 0;
+                }
+            }
+        };
+        if out.len() < 2 * BLOCK {
+            return run(0, out);
+        }
+        let rows = BLOCK.div_ceil(n);
+        out.par_chunks_mut(rows * n)
+            .enumerate()
+            .for_each(|(b, block)| run(b * rows, block));
     }
 
     /// Boundary of the last axis.
@@ -194,6 +246,39 @@ mod tests {
         assert_eq!(wrap(b, 0, -1, 5), 4);
         assert_eq!(wrap(b, 4, 1, 5), 0);
         assert_eq!(wrap(b, 2, 1, 5), 3);
+    }
+
+    /// The parallel sweep hands every row its own outer index and start, as the serial one
+    /// does, on shapes of several blocks whose rows do not divide a block.
+    #[test]
+    fn the_parallel_sweep_visits_the_rows_of_the_serial_one() {
+        fn check<const D: usize>(shape: [usize; D]) {
+            let g = Grid::<D>::periodic(shape, 1.0, [0.0; D]).unwrap();
+            let rows = Rows::new(&g, shape);
+            let mut serial = Vec::new();
+            rows.for_each(|outer, start| serial.push((outer, start)));
+            for (r, &(outer, _)) in serial.iter().enumerate() {
+                assert_eq!(rows.outer_of(r), outer);
+            }
+            let n = rows.len();
+            let mut out = vec![0.0; shape.iter().product()];
+            let seen = std::sync::Mutex::new(Vec::new());
+            rows.par_for_each_mut(&mut out, |outer, start, row| {
+                assert_eq!(row.len(), n);
+                row.fill(start as f64);
+                seen.lock().unwrap().push((outer, start));
+            });
+            let mut seen = seen.into_inner().unwrap();
+            seen.sort_by_key(|&(_, start)| start);
+            assert_eq!(seen, serial);
+            for (k, v) in out.iter().enumerate() {
+                assert_eq!(*v, (k / n * n) as f64);
+            }
+        }
+        check([300, 257]);
+        check([7, 13, 999]);
+        check([5, 3000, 7]);
+        check([3, 4]);
     }
 
     #[test]

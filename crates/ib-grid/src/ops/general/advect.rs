@@ -37,7 +37,7 @@ struct IndexSweep<'a, const D: usize> {
 }
 
 impl<const D: usize> Sweep for IndexSweep<'_, D> {
-    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy) {
+    fn run(self, term: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy + Sync) {
         let grid = self.grid;
         let us: [Ghosted<D>; D] = std::array::from_fn(|d| Ghosted::face(grid, self.u.component(d)));
         for (a, oa) in self.out.components_mut().iter_mut().enumerate() {
@@ -65,7 +65,7 @@ impl<const D: usize> Sweep for IndexSweep<'_, D> {
         }
     }
 
-    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy, ih: f64) {
+    fn run_flux(self, flux: impl Fn(f64, [f64; 4]) -> f64 + Copy + Sync, ih: f64) {
         let grid = self.grid;
         let us: [Ghosted<D>; D] = std::array::from_fn(|d| Ghosted::face(grid, self.u.component(d)));
         for (a, oa) in self.out.components_mut().iter_mut().enumerate() {
