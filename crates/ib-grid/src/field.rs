@@ -74,9 +74,25 @@ macro_rules! scalar_field_common {
                 &mut self.as_mut_slice()[k]
             }
 
-            /// Sets every value to `v`.
+            /// Sets every value to `v` (block-parallel, see [`crate::par`]).
             pub fn fill(&mut self, v: f64) {
-                self.data.fill(v);
+                crate::par::blocks_mut(self.as_mut_slice(), |x| x.fill(v));
+            }
+
+            /// Copies the values of `other` into `self` without reallocating
+            /// (block-parallel, see [`crate::par`]).
+            ///
+            /// # Panics
+            /// If the shapes differ.
+            #[track_caller]
+            pub fn assign(&mut self, other: &Self) {
+                assert_eq!(
+                    self.shape, other.shape,
+                    "assign between fields of different shapes"
+                );
+                crate::par::zip_blocks_mut(self.as_mut_slice(), other.as_slice(), |x, y| {
+                    x.copy_from_slice(y)
+                });
             }
 
             /// Largest absolute value (0 for an empty field).
@@ -217,10 +233,22 @@ impl<const D: usize> FaceVector<D> {
         &mut self.comps[d]
     }
 
-    /// Sets every component to zero.
+    /// Sets every value of every component to `v`.
     pub fn fill(&mut self, v: f64) {
         for c in &mut self.comps {
             c.fill(v);
+        }
+    }
+
+    /// Copies the values of `other` into `self`, component by component, without
+    /// reallocating.
+    ///
+    /// # Panics
+    /// If a component's shape differs.
+    #[track_caller]
+    pub fn assign(&mut self, other: &Self) {
+        for (x, y) in self.comps.iter_mut().zip(&other.comps) {
+            x.assign(y);
         }
     }
 

@@ -68,6 +68,7 @@ mod field;
 mod grid;
 pub mod norms;
 pub mod ops;
+pub mod par;
 
 pub use field::{CellField, FaceField, FaceVector};
 pub use grid::{Boundary, Grid, GridError, Location, Side, linear_index, multi_index, strides};

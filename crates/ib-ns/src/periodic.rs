@@ -7,6 +7,7 @@ use crate::spectral::RealFftNd;
 use crate::state::{FluidState, Forcing, StepInfo};
 use crate::symbols::Symbols;
 use ib_grid::ops::{advection, divergence, laplacian_face_row};
+use ib_grid::par::BLOCK;
 use ib_grid::{Boundary, CellField, FaceVector, Grid, Location};
 use rayon::prelude::*;
 use rustfft::num_complex::Complex;
@@ -116,8 +117,8 @@ impl<const D: usize> Spectral<D> {
         let div = self.div.as_slice();
         match source {
             Some(s) => div
-                .par_chunks(CHECK_BLOCK)
-                .zip(s.as_slice().par_chunks(CHECK_BLOCK))
+                .par_chunks(BLOCK)
+                .zip(s.as_slice().par_chunks(BLOCK))
                 .map(|(d, s)| {
                     d.iter()
                         .zip(s)
@@ -125,7 +126,7 @@ impl<const D: usize> Spectral<D> {
                 })
                 .reduce(|| 0.0, f64::max),
             None => div
-                .par_chunks(CHECK_BLOCK)
+                .par_chunks(BLOCK)
                 .map(|d| abs_max_sum(d).0)
                 .reduce(|| 0.0, f64::max),
         }
@@ -397,18 +398,15 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
     }
 }
 
-/// Values per task of the parallel reductions of the checks. Fixed, so that the blocks (and
-/// which sums could overflow) do not depend on the number of threads; the maximum itself is
+/// `max |u_d|` over all faces, and whether every value is finite. The blocks are fixed, so
+/// which block sums could overflow does not depend on the number of threads; the maximum is
 /// exact in any order.
-const CHECK_BLOCK: usize = 1 << 14;
-
-/// `max |u_d|` over all faces, and whether every value is finite.
 fn max_abs_finite<const D: usize>(u: &FaceVector<D>) -> (f64, bool) {
     let mut out = (0.0f64, true);
     for c in u.components() {
         let (m, ok) = c
             .as_slice()
-            .par_chunks(CHECK_BLOCK)
+            .par_chunks(BLOCK)
             .map(|c| {
                 let (m, s) = abs_max_sum(c);
                 (m, s.is_finite())

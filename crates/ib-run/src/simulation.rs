@@ -496,7 +496,7 @@ impl<const D: usize> Simulation<D> {
         }
         // 4. The fluid step.
         if moving {
-            self.work.u_old.clone_from(&self.fluid.u);
+            self.work.u_old.assign(&self.fluid.u);
         }
         let info = {
             let _s = tracing::trace_span!("fluid").entered();
@@ -602,8 +602,10 @@ fn advance<const D: usize>(out: &mut [[f64; D]], x: &[[f64; D]], v: &[[f64; D]],
 fn average_into<const D: usize>(a: &mut FaceVector<D>, b: &FaceVector<D>) {
     for d in 0..D {
         let bs = b.component(d).as_slice();
-        for (x, y) in a.component_mut(d).as_mut_slice().iter_mut().zip(bs) {
-            *x = 0.5 * (*x + y);
-        }
+        ib_grid::par::zip_blocks_mut(a.component_mut(d).as_mut_slice(), bs, |a, b| {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x = 0.5 * (*x + y);
+            }
+        });
     }
 }

@@ -1,4 +1,4 @@
-//! Wall time and the CPU time of the calling thread.
+//! Wall time, the CPU time of the calling thread and that of the whole process.
 //!
 //! The CPU time is `clock_gettime(CLOCK_THREAD_CPUTIME_ID)` (through rustix's safe wrapper):
 //! the nanoseconds the thread has run on a CPU, up to date at the call. On a shared machine it
@@ -12,8 +12,7 @@ use std::time::Instant;
 pub fn thread_cpu_ns() -> Option<u64> {
     #[cfg(unix)]
     {
-        let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
-        Some(t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64)
+        cpu_ns(rustix::time::ClockId::ThreadCPUTime)
     }
     #[cfg(not(unix))]
     {
@@ -21,11 +20,31 @@ pub fn thread_cpu_ns() -> Option<u64> {
     }
 }
 
+/// Nanoseconds all threads of the process have run on a CPU, or `None` off Unix: with a
+/// thread pool, the work of every worker (and their spinning while they wait).
+pub fn process_cpu_ns() -> Option<u64> {
+    #[cfg(unix)]
+    {
+        cpu_ns(rustix::time::ClockId::ProcessCPUTime)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}
+
+#[cfg(unix)]
+fn cpu_ns(id: rustix::time::ClockId) -> Option<u64> {
+    let t = rustix::time::clock_gettime(id);
+    Some(t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64)
+}
+
 /// Wall and thread CPU seconds since a start.
 #[derive(Clone, Copy, Debug)]
 pub struct Stopwatch {
     wall: Instant,
     cpu_ns: Option<u64>,
+    process_ns: Option<u64>,
 }
 
 /// Seconds measured by a [`Stopwatch`].
@@ -35,6 +54,8 @@ pub struct Elapsed {
     pub wall_s: f64,
     /// CPU seconds of the thread (NaN where not available).
     pub cpu_s: f64,
+    /// CPU seconds of the whole process (NaN where not available).
+    pub process_cpu_s: f64,
 }
 
 impl Stopwatch {
@@ -43,17 +64,22 @@ impl Stopwatch {
         Self {
             wall: Instant::now(),
             cpu_ns: thread_cpu_ns(),
+            process_ns: process_cpu_ns(),
         }
     }
 
     /// Time since [`Stopwatch::start`]; call it on the same thread.
     pub fn elapsed(&self) -> Elapsed {
         let wall_s = self.wall.elapsed().as_secs_f64();
-        let cpu_s = match (self.cpu_ns, thread_cpu_ns()) {
+        let since = |start: Option<u64>, now: Option<u64>| match (start, now) {
             (Some(a), Some(b)) => b.saturating_sub(a) as f64 * 1e-9,
             _ => f64::NAN,
         };
-        Elapsed { wall_s, cpu_s }
+        Elapsed {
+            wall_s,
+            cpu_s: since(self.cpu_ns, thread_cpu_ns()),
+            process_cpu_s: since(self.process_ns, process_cpu_ns()),
+        }
     }
 }
 

@@ -2,7 +2,7 @@
 //!
 //! Runs the sweep of [`sweep::Plan`] single-threaded, marks each problem's Pareto front
 //! (thread CPU time against error), times fluid and IB steps against grid size and points,
-//! measures the per-core goals, and writes `target/bench/{work_precision.csv,
+//! measures the per-core goals and the same steps on two threads, and writes `target/bench/{work_precision.csv,
 //! work_precision.png, scaling.csv, scaling_grid.png, scaling_points.png, summary.json}`.
 //! The full form also regenerates the marked section of docs/BENCHMARKS.md and copies the
 //! figures to docs/bench/. `--quick` runs a tiny sweep into `target/bench/quick/` and leaves
@@ -71,6 +71,8 @@ fn run(quick: bool, out: &Path) -> anyhow::Result<()> {
     let grid: Vec<_> = grid2.into_iter().chain(grid3).collect();
     println!("== per-core goals");
     let goals = goals::measure(quick)?;
+    println!("== two threads");
+    let speedups = goals::speedups(quick)?;
     let costs = report::cost_table(&records);
     let machine = Machine::probe(load_start);
     let all_scaling: Vec<_> = grid.iter().chain(&points).cloned().collect();
@@ -85,6 +87,7 @@ fn run(quick: bool, out: &Path) -> anyhow::Result<()> {
         scaling: &all_scaling,
         fits: &fits,
         goals: &goals,
+        speedups: &speedups,
     };
     report::write_files(out, &summary)?;
     figures::work_precision(&out.join("work_precision.png"), &records)?;

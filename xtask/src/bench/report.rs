@@ -1,7 +1,7 @@
 //! The benchmark's tables: CSV files, `summary.json`, the cost-to-reach-E table and the
 //! generated section of docs/BENCHMARKS.md.
 
-use super::goals::Goal;
+use super::goals::{Goal, Speedup};
 use super::pareto::{cost_to_reach, target_errors};
 use super::scaling::{Fit, ScalingRow};
 use super::sweep::{Plan, Problem, Record, cost_and_error};
@@ -62,6 +62,8 @@ pub struct Summary<'a> {
     pub fits: &'a [Fit],
     /// The per-core goals.
     pub goals: &'a [Goal],
+    /// The goal steps on one and two threads.
+    pub speedups: &'a [Speedup],
 }
 
 /// The machine the bench ran on.
@@ -353,6 +355,21 @@ pub fn markdown(s: &Summary) -> anyhow::Result<String> {
             if g.met { "yes" } else { "no" }
         )?;
     }
+    writeln!(
+        m,
+        "\n### Two threads (median step, wall time; goal: speedup >= 1.7)\n\n| step | 1 thread ms | 2 threads ms | speedup | utilization of 2 cores |\n|---|---|---|---|---|"
+    )?;
+    for t in s.speedups {
+        writeln!(
+            m,
+            "| {} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            t.what, t.one.wall_ms, t.two.wall_ms, t.wall, t.utilization
+        )?;
+    }
+    writeln!(
+        m,
+        "\nUtilization is the process CPU time of the two-thread step over twice its wall time: below 1 when the run waited for a core (other jobs) or a worker slept; rayon's spinning counts as busy."
+    )?;
     writeln!(m)?;
     Ok(m)
 }

@@ -15,6 +15,8 @@ pub struct StepTime {
     pub wall_ms: f64,
     /// Median thread CPU milliseconds per step.
     pub cpu_ms: f64,
+    /// Median CPU milliseconds per step of the whole process (every thread of the pool).
+    pub process_cpu_ms: f64,
     /// Steps timed.
     pub steps: usize,
 }
@@ -42,7 +44,7 @@ pub fn time_steps<const D: usize>(
     for _ in 0..warmup {
         sim.step()?;
     }
-    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    let (mut wall, mut cpu, mut process) = (Vec::new(), Vec::new(), Vec::new());
     let mut spent = 0.0;
     while wall.len() < min || (wall.len() < max && spent < budget_s) {
         let w = Stopwatch::start();
@@ -55,11 +57,13 @@ pub fn time_steps<const D: usize>(
         };
         wall.push(t.wall_s * 1e3);
         cpu.push(t.cpu_s * 1e3);
+        process.push(t.process_cpu_s * 1e3);
     }
     let steps = cpu.len();
     Ok(StepTime {
         wall_ms: median(wall),
         cpu_ms: median(cpu),
+        process_cpu_ms: median(process),
         steps,
     })
 }
@@ -236,6 +240,7 @@ mod tests {
             time: StepTime {
                 wall_ms: cpu_ms,
                 cpu_ms,
+                process_cpu_ms: cpu_ms,
                 steps: 1,
             },
         };

@@ -12,11 +12,8 @@
 //! periodic grids only; grids with a bounded axis go through [`super::general`].
 
 use crate::grid::{Boundary, Grid, strides};
+use crate::par::BLOCK;
 use rayon::prelude::*;
-
-/// Values per block of [`Rows::par_for_each_mut`]: 128 KiB, enough work to pay for a task
-/// and small enough to balance two to a few dozen threads on the grids of interest.
-pub(crate) const BLOCK: usize = 1 << 14;
 
 /// Wraps index `i + s` on an axis of `n` points with boundary `b` (`|s| <= n`).
 #[inline]
@@ -114,7 +111,8 @@ impl<const D: usize> Rows<D> {
     }
 
     /// Calls `f(outer, start, row)` for every row of `out` (an array of this shape), on the
-    /// current rayon pool: blocks of about [`BLOCK`] values, each block's rows in memory order.
+    /// current rayon pool: blocks of about [`BLOCK`](crate::par::BLOCK) values, each block's
+    /// rows in memory order.
     /// Every row is computed by the same call whatever the split, so a result that depends
     /// only on `(outer, start)` and the inputs is the same for any number of threads. Arrays
     /// under `2 BLOCK` values run on the calling thread.
