@@ -1,12 +1,38 @@
 //! Interpolation `J`: grid values at Lagrangian points, `U_k = sum_x u(x) delta_h(x - X_k) h^D`.
+//!
+//! Every point's value is computed on its own, so large interpolations run on the rayon pool
+//! in chunks of [`CHUNK`] points ([`in_chunks`]); each value is the same sum whichever task
+//! computes it, so the result is bit-identical for any number of threads and to the serial
+//! loop. The tasks run the loop with the instruction set choice of the calling thread
+//! ([`Isa`]).
 
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
-use crate::simd::{Op, vectorized};
+use crate::simd::{Isa, Op};
 use crate::stencil::gather;
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
+use rayon::prelude::*;
 use std::marker::PhantomData;
+
+/// Points per task of a parallel interpolation; at most this many run as one serial loop.
+const CHUNK: usize = 1024;
+
+/// Runs `body` on the points `x` and their outputs `out`: at once for up to [`CHUNK`]
+/// points, else in chunks of [`CHUNK`] on the rayon pool.
+fn in_chunks<T: Send, const D: usize>(
+    x: &[[f64; D]],
+    out: &mut [T],
+    body: impl Fn(&[[f64; D]], &mut [T]) + Sync,
+) {
+    if x.len() <= CHUNK {
+        body(x, out);
+    } else {
+        x.par_chunks(CHUNK)
+            .zip(out.par_chunks_mut(CHUNK))
+            .for_each(|(x, out)| body(x, out));
+    }
+}
 
 /// Interpolates a face vector (velocity) at the points, **overwriting** `out`:
 /// `out[k][d] = sum_faces u_d(x_face) delta_h(x_face - x[k]) h^D`, each component from its own
@@ -60,12 +86,15 @@ pub fn interpolate_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
         );
     }
     let comps = u.components().each_ref().map(|c| c.as_slice());
-    vectorized(InterpolateVector::<K, W, D> {
-        frame: &frame,
-        comps: &comps,
-        x,
-        out,
-        kernel: PhantomData,
+    let isa = Isa::current();
+    in_chunks(x, out, |x, out| {
+        isa.run(InterpolateVector::<K, W, D> {
+            frame: &frame,
+            comps: &comps,
+            x,
+            out,
+            kernel: PhantomData,
+        })
     });
 }
 
@@ -217,12 +246,15 @@ fn interpolate_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         shape, frame.shape,
         "interpolate: the {loc:?} field is not shaped for this grid"
     );
-    vectorized(InterpolateScalar::<K, W, D> {
-        frame: &frame,
-        data,
-        x,
-        out,
-        kernel: PhantomData,
+    let isa = Isa::current();
+    in_chunks(x, out, |x, out| {
+        isa.run(InterpolateScalar::<K, W, D> {
+            frame: &frame,
+            data,
+            x,
+            out,
+            kernel: PhantomData,
+        })
     });
 }
 

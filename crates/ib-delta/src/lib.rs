@@ -81,8 +81,18 @@
 //! does not know are refused (panics in the spread/interpolate calls,
 //! [`DeltaError::UnsupportedBoundary`] from [`check_support`] and [`check_clearance`]).
 //!
-//! **Cost.** No allocation; per point and axis, one evaluation of [`Kernel::weights`] (one
-//! square root for IB3, IB4 and IB6), and for a face vector only two weight sets per axis
+//! **Threads.** Large calls run on the current rayon pool, with results bit-identical for any
+//! number of threads: interpolation in chunks of points, spreading slab by slab of a fixed
+//! decomposition of the grid along axis 0 (the slabs of one colour in parallel, then those of
+//! the other; see the source of the `slabs` module). Which calls run that way depends on the
+//! point count and the grid only (at least 2048 points, and room for four slabs: 64 cells
+//! along axis 0 for IB3 and IB4, 80 for IB6); a spread slab by slab differs from the serial
+//! loop at round-off, an interpolation does not.
+//!
+//! **Cost.** No allocation per point (spreading slab by slab keeps its bucket arrays in a
+//! thread-local buffer reused from call to call; interpolation allocates nothing of its own);
+//! per point and axis, one evaluation of [`Kernel::weights`] (one square root for IB3, IB4
+//! and IB6), and for a face vector only two weight sets per axis
 //! (normal and tangential stagger) shared by the `D` components. The inner loop runs over
 //! contiguous rows of the last axis. Point order matters for speed: points stored in spatial
 //! order (neighbours next to each other) keep the stencil rows in cache; in 3D a scattered
@@ -150,6 +160,7 @@ mod kernel;
 mod kernels;
 mod kind;
 mod simd;
+mod slabs;
 mod spread;
 mod stencil;
 mod support;

@@ -1,7 +1,7 @@
 //! Runtime CPU-feature dispatch for the point loops.
 //!
 //! The loops are plain Rust written so that they vectorize (rows of `W` contiguous values,
-//! the `W` weights of a stencil); [`vectorized`] runs them inside a function compiled for the
+//! the `W` weights of a stencil); [`Isa::run`] runs them inside a function compiled for the
 //! best instruction set the CPU has (on x86-64 AVX2 with FMA, pulp's `V3`, detected once and
 //! cached; elsewhere the baseline), so a row of IB4 is one 256-bit operation. A loop is an
 //! [`Op`] whose `run` and everything it calls in the hot path are `#[inline(always)]`, so they
@@ -10,11 +10,12 @@
 //! The arithmetic is the same on every path: no `mul_add` and no reassociation (Rust never
 //! contracts `a * b + c` into an FMA by itself), so the results are bit-identical whichever
 //! instruction set runs them, and identical to the plain loops compiled for the baseline.
-//! [`on_baseline`] forces the baseline path on one thread, so tests can check that.
+//! [`on_baseline`] forces the baseline path on one thread, so tests can check that; parallel
+//! loops carry that choice into their rayon tasks as an [`Isa`].
 
 use std::cell::Cell;
 
-/// A point loop to run under [`vectorized`]. Implementors mark `run` `#[inline(always)]`.
+/// A point loop to run under [`Isa::run`]. Implementors mark `run` `#[inline(always)]`.
 pub(crate) trait Op {
     /// What the loop returns.
     type Output;
@@ -39,16 +40,36 @@ thread_local! {
     static BASELINE: Cell<bool> = const { Cell::new(false) };
 }
 
-/// Runs `op` compiled for the best instruction set of this CPU (the baseline inside
-/// [`on_baseline`]).
-#[inline(always)]
-pub(crate) fn vectorized<O: Op>(op: O) -> O::Output {
-    let arch = if BASELINE.get() {
-        pulp::Arch::Scalar
-    } else {
-        pulp::Arch::new()
-    };
-    arch.dispatch(Dispatch(op))
+/// The instruction set choice of the calling thread, to carry into rayon tasks.
+///
+/// [`on_baseline`] sets a thread-local flag (read by [`Isa::current`]), which a worker thread of the pool does not see:
+/// a parallel loop reads the choice once on the calling thread ([`Isa::current`]) and runs
+/// every task's loop with it ([`Isa::run`]), so the tasks take the same path as the caller.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Isa {
+    /// True inside [`on_baseline`].
+    baseline: bool,
+}
+
+impl Isa {
+    /// The choice of this thread: the baseline inside [`on_baseline`], the best otherwise.
+    #[inline(always)]
+    pub fn current() -> Self {
+        Self {
+            baseline: BASELINE.get(),
+        }
+    }
+
+    /// Runs `op` compiled for this instruction set choice, on any thread.
+    #[inline(always)]
+    pub fn run<O: Op>(self, op: O) -> O::Output {
+        let arch = if self.baseline {
+            pulp::Arch::Scalar
+        } else {
+            pulp::Arch::new()
+        };
+        arch.dispatch(Dispatch(op))
+    }
 }
 
 /// Runs `f` with the spreading and interpolation loops of this thread compiled for the
@@ -67,7 +88,7 @@ pub fn on_baseline<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// The instruction set that [`vectorized`] picks on this thread: `"x86-64-v3"` (AVX2 and
+/// The instruction set that [`Isa::run`] picks (with [`Isa::current`]) on this thread: `"x86-64-v3"` (AVX2 and
 /// FMA) or `"baseline"`. Not part of the stable API.
 #[doc(hidden)]
 pub fn instruction_set() -> &'static str {

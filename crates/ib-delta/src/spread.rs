@@ -1,12 +1,18 @@
 //! Spreading `S`: Lagrangian point values to a grid density, `f(x) += sum_k F_k delta_h(x - X_k)`.
+//!
+//! Large spreads run on the rayon pool, slab by slab of a fixed decomposition of the grid
+//! ([`crate::slabs`]): the result is bit-identical for any number of threads. The point loop
+//! is one, [`SlabLoop::run`], whether it covers all points on the whole field (the plain
+//! serial loop, small problems) or one slab's points on that slab's window.
 
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
-use crate::simd::{Op, vectorized};
-use crate::stencil::scatter;
+use crate::simd::{Isa, Op};
+use crate::slabs::{Placement, SlabLoop, Whole, with_plan};
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location};
 use std::marker::PhantomData;
+use std::ops::Range;
 
 /// Spreads point vectors (forces) onto the faces as a density (force per volume), **adding**
 /// to `f`: for each component `d`, on the faces normal to `d`,
@@ -60,81 +66,107 @@ pub fn spread_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
             "spread_vector: component {d} of the field is not shaped for this grid"
         );
     }
-    let scale = 1.0 / grid.cell_volume();
-    let mut comps = f.components_mut().each_mut().map(|c| c.as_mut_slice());
-    vectorized(SpreadVector::<K, W, D> {
+    let lp = SpreadVector::<K, W, D> {
+        isa: Isa::current(),
         frame: &frame,
         x,
         values,
-        scale,
-        comps: &mut comps,
+        scale: 1.0 / grid.cell_volume(),
         kernel: PhantomData,
+    };
+    let planes = frame.shapes.map(|s| s[0]);
+    let comps = f.components_mut().each_mut().map(|c| c.as_mut_slice());
+    with_plan(grid, &frame.geo, W, x, |plan| match plan {
+        Some(plan) => plan.spread(comps, planes, &lp),
+        None => lp.run(std::iter::once(0..x.len()), comps, Whole),
     });
 }
 
-/// The point loop of [`spread_vector_with`] over any range of points and output buffers.
-struct SpreadVector<'a, 'b, K, const W: usize, const D: usize> {
+/// The point loop of [`spread_vector_with`]: the `D` output arrays are the components.
+struct SpreadVector<'a, K, const W: usize, const D: usize> {
+    isa: Isa,
     frame: &'a VectorFrame<D>,
     x: &'a [[f64; D]],
     values: &'a [[f64; D]],
     scale: f64,
-    comps: &'a mut [&'b mut [f64]; D],
     kernel: PhantomData<K>,
 }
 
-impl<K: Kernel<W>, const W: usize, const D: usize> Op for SpreadVector<'_, '_, K, W, D> {
+impl<K: Kernel<W>, const W: usize, const D: usize> SlabLoop<D> for SpreadVector<'_, K, W, D> {
+    fn run<I: Iterator<Item = Range<usize>>, P: Placement>(
+        &self,
+        points: I,
+        comps: [&mut [f64]; D],
+        place: P,
+    ) {
+        self.isa.run(SpreadVectorOp {
+            lp: self,
+            points,
+            comps,
+            place,
+        });
+    }
+}
+
+/// [`SpreadVector`] over some points and arrays, as an [`Op`].
+struct SpreadVectorOp<'a, 'b, K, I, P, const W: usize, const D: usize> {
+    lp: &'a SpreadVector<'a, K, W, D>,
+    points: I,
+    comps: [&'b mut [f64]; D],
+    place: P,
+}
+
+impl<K: Kernel<W>, I: Iterator<Item = Range<usize>>, P: Placement, const W: usize, const D: usize>
+    Op for SpreadVectorOp<'_, '_, K, I, P, W, D>
+{
     type Output = ();
 
     #[inline(always)]
     fn run(self) {
         let Self {
-            frame,
-            x,
-            values,
-            scale,
-            comps,
-            ..
+            lp,
+            points,
+            mut comps,
+            place,
         } = self;
-        spread_vector_points::<K, W, D>(frame, x, values, scale, comps);
-    }
-}
-
-#[inline(always)]
-fn spread_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
-    frame: &VectorFrame<D>,
-    x: &[[f64; D]],
-    values: &[[f64; D]],
-    scale: f64,
-    comps: &mut [&mut [f64]; D],
-) {
-    for (xk, vk) in x.iter().zip(values) {
-        let st = frame.stencil::<K, W>(xk);
-        // One call per component with a constant `d` (see `VectorStencil::component`).
-        match D {
-            2 => {
-                spread_component(frame, &st, comps, vk, scale, 0);
-                spread_component(frame, &st, comps, vk, scale, 1);
+        let (frame, scale) = (lp.frame, lp.scale);
+        for (xk, vk) in points.flat_map(|r| lp.x[r.clone()].iter().zip(&lp.values[r])) {
+            let st = frame.stencil::<K, W>(xk);
+            // One call per component with a constant `d` (see `VectorStencil::component`).
+            match D {
+                2 => {
+                    spread_component(frame, &st, &mut comps, vk, scale, place, 0);
+                    spread_component(frame, &st, &mut comps, vk, scale, place, 1);
+                }
+                3 => {
+                    spread_component(frame, &st, &mut comps, vk, scale, place, 0);
+                    spread_component(frame, &st, &mut comps, vk, scale, place, 1);
+                    spread_component(frame, &st, &mut comps, vk, scale, place, 2);
+                }
+                _ => (0..D)
+                    .for_each(|d| spread_component(frame, &st, &mut comps, vk, scale, place, d)),
             }
-            3 => {
-                spread_component(frame, &st, comps, vk, scale, 0);
-                spread_component(frame, &st, comps, vk, scale, 1);
-                spread_component(frame, &st, comps, vk, scale, 2);
-            }
-            _ => (0..D).for_each(|d| spread_component(frame, &st, comps, vk, scale, d)),
         }
     }
 }
 
 #[inline(always)]
-fn spread_component<const W: usize, const D: usize>(
+fn spread_component<P: Placement, const W: usize, const D: usize>(
     frame: &VectorFrame<D>,
     st: &VectorStencil<W, D>,
     comps: &mut [&mut [f64]; D],
     vk: &[f64; D],
     scale: f64,
+    place: P,
     d: usize,
 ) {
-    scatter(comps[d], &frame.shapes[d], st.component(d), vk[d] * scale);
+    place.scatter(
+        comps[d],
+        &frame.shapes[d],
+        st.component(d),
+        vk[d] * scale,
+        d,
+    );
 }
 
 /// Spreads point scalars (masses, sources) onto the cell centres as a density, **adding** to
@@ -229,43 +261,71 @@ fn spread_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         shape, frame.shape,
         "spread: the {loc:?} field is not shaped for this grid"
     );
-    let scale = 1.0 / grid.cell_volume();
-    vectorized(SpreadScalar::<K, W, D> {
+    let lp = SpreadScalar::<K, W, D> {
+        isa: Isa::current(),
         frame: &frame,
         x,
         values,
-        scale,
-        data,
+        scale: 1.0 / grid.cell_volume(),
         kernel: PhantomData,
+    };
+    with_plan(grid, &frame.geo, W, x, |plan| match plan {
+        Some(plan) => plan.spread([data], [frame.shape[0]], &lp),
+        None => lp.run(std::iter::once(0..x.len()), [data], Whole),
     });
 }
 
-/// The point loop of the scalar spreads over any range of points and output buffer.
+/// The point loop of the scalar spreads: one output array.
 struct SpreadScalar<'a, K, const W: usize, const D: usize> {
+    isa: Isa,
     frame: &'a ScalarFrame<D>,
     x: &'a [[f64; D]],
     values: &'a [f64],
     scale: f64,
-    data: &'a mut [f64],
     kernel: PhantomData<K>,
 }
 
-impl<K: Kernel<W>, const W: usize, const D: usize> Op for SpreadScalar<'_, K, W, D> {
+impl<K: Kernel<W>, const W: usize, const D: usize> SlabLoop<1> for SpreadScalar<'_, K, W, D> {
+    fn run<I: Iterator<Item = Range<usize>>, P: Placement>(
+        &self,
+        points: I,
+        [data]: [&mut [f64]; 1],
+        place: P,
+    ) {
+        self.isa.run(SpreadScalarOp {
+            lp: self,
+            points,
+            data,
+            place,
+        });
+    }
+}
+
+/// [`SpreadScalar`] over some points and one array, as an [`Op`].
+struct SpreadScalarOp<'a, 'b, K, I, P, const W: usize, const D: usize> {
+    lp: &'a SpreadScalar<'a, K, W, D>,
+    points: I,
+    data: &'b mut [f64],
+    place: P,
+}
+
+impl<K: Kernel<W>, I: Iterator<Item = Range<usize>>, P: Placement, const W: usize, const D: usize>
+    Op for SpreadScalarOp<'_, '_, K, I, P, W, D>
+{
     type Output = ();
 
     #[inline(always)]
     fn run(self) {
         let Self {
-            frame,
-            x,
-            values,
-            scale,
+            lp,
+            points,
             data,
-            ..
+            place,
         } = self;
-        for (xk, &vk) in x.iter().zip(values) {
+        let frame = lp.frame;
+        for (xk, vk) in points.flat_map(|r| lp.x[r.clone()].iter().zip(&lp.values[r])) {
             let st = frame.stencil::<K, W>(xk);
-            scatter(data, &frame.shape, st.each_ref(), vk * scale);
+            place.scatter(data, &frame.shape, st.each_ref(), vk * lp.scale, 0);
         }
     }
 }

@@ -70,11 +70,41 @@ impl<const W: usize> AxisStencil<W> {
         }
     }
 
+    /// This stencil along axis 0 of a window of `planes` planes that starts at plane `lo` of
+    /// the field: the first index relative to the window, never wrapping. The slabs of a
+    /// parallel spread ([`crate::slabs`]) hand each task such a window; their decomposition
+    /// guarantees that the support lies inside it.
+    ///
+    /// # Panics
+    /// If the support does not lie inside the window (only a [`crate::Kernel`] that broke the
+    /// contract of [`crate::Kernel::weights`] by more than one index could cause that).
+    #[inline(always)]
+    pub fn in_window(&self, lo: usize, planes: usize) -> Self {
+        match self.start.checked_sub(lo) {
+            Some(start) if !self.wraps && start + W <= planes => Self {
+                start,
+                w: self.w,
+                wraps: false,
+            },
+            _ => outside_window(self.start, lo, planes),
+        }
+    }
+
     /// Index `j` of the support, wrapped into `0..n` (slow path only).
     #[inline(always)]
     fn index(&self, j: usize, n: usize) -> usize {
         (self.start + j) % n
     }
+}
+
+#[cold]
+#[inline(never)]
+fn outside_window(start: usize, lo: usize, planes: usize) -> ! {
+    panic!(
+        "ib-delta: a stencil starting at plane {start} leaves its slab window {lo}..{} \
+         (the kernel's first index is further off than Kernel::weights allows)",
+        lo + planes
+    )
 }
 
 /// `data[row..row + W] += c * w`: one contiguous row of the last axis.
