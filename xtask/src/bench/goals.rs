@@ -126,14 +126,24 @@ pub struct Speedup {
     pub utilization: f64,
 }
 
-/// Times every goal case in a one-thread and a two-thread pool.
+/// Rounds of alternating one- and two-thread timings per case; the fastest of each is kept.
+const ROUNDS: usize = 3;
+
+/// Times every goal case in a one-thread and a two-thread pool, alternating [`ROUNDS`] times
+/// and keeping each pool's fastest median: on a shared machine another job slows some rounds
+/// down, never speeds one up.
 pub fn speedups(quick: bool) -> anyhow::Result<Vec<Speedup>> {
     let pool = |t| rayon::ThreadPoolBuilder::new().num_threads(t).build();
     let (p1, p2) = (pool(1)?, pool(2)?);
+    let fastest = |a: StepTime, b: StepTime| if b.wall_ms < a.wall_ms { b } else { a };
     let mut out = Vec::new();
     for c in cases(quick)? {
-        let one = p1.install(|| (c.time)())?;
-        let two = p2.install(|| (c.time)())?;
+        let mut one = p1.install(|| (c.time)())?;
+        let mut two = p2.install(|| (c.time)())?;
+        for _ in 1..ROUNDS {
+            one = fastest(one, p1.install(|| (c.time)())?);
+            two = fastest(two, p2.install(|| (c.time)())?);
+        }
         let (wall, utilization) = (
             one.wall_ms / two.wall_ms,
             two.process_cpu_ms / (2.0 * two.wall_ms),

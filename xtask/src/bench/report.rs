@@ -206,7 +206,7 @@ pub fn markdown(s: &Summary) -> anyhow::Result<String> {
     let mc = s.machine;
     writeln!(
         m,
-        "\nMeasured by `nice -n 10 cargo xtask bench` at commit `{}` in {:.0} s of wall time.",
+        "\nMeasured by `cargo xtask bench` at commit `{}` in {:.0} s of wall time.",
         mc.commit, s.bench_wall_s
     )?;
     writeln!(
@@ -368,7 +368,7 @@ pub fn markdown(s: &Summary) -> anyhow::Result<String> {
     }
     writeln!(
         m,
-        "\nUtilization is the process CPU time of the two-thread step over twice its wall time: below 1 when the run waited for a core (other jobs) or a worker slept; rayon's spinning counts as busy."
+        "\nEach pool's fastest of three alternating rounds (median steps each). Utilization is the process CPU time of the two-thread step over twice its wall time: below 1 when the run waited for a core (other jobs) or a worker slept; rayon's spinning counts as busy."
     )?;
     writeln!(m)?;
     Ok(m)
