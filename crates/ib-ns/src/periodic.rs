@@ -196,7 +196,8 @@ impl<const D: usize> Spectral<D> {
 /// Plans, symbol tables and every buffer (`D + 1` half spectra, per-thread rows and FFT
 /// scratch, the advection and predictor fields, one cell field for the divergence check) are
 /// allocated in [`new`](Self::new) (the per-thread ones on the first step in a larger pool);
-/// `step` allocates only the short lists of row slices of the parallel strided FFT passes.
+/// `step` allocates only small bookkeeping: the lists of row slices of the parallel strided FFT
+/// passes and the per-thread flags rayon's `par_bridge` keeps for the per-mode solve.
 ///
 /// # Threads
 ///
