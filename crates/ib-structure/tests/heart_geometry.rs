@@ -423,3 +423,62 @@ fn point_counts_at_the_default_spacing() {
     assert!(h.point_count() < 60_000);
     assert!(h.parts().iter().all(|p| p.structure.len() > 100));
 }
+
+#[test]
+fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
+    let mut p = LeftHeartParams::default();
+    p.aortic_valve.open_radius = 0.6;
+    let h = left_heart(&p).unwrap();
+    let s = p.spacing;
+    let ring = &h.landmarks.aortic_ring;
+    let (r_a, c) = (ring.radius, ring.center);
+    let x = h.aortic_valve.structure.points();
+    for sheet in &h.aortic_valve.sheets {
+        for e in sheet.fibers.iter().chain(&sheet.cross) {
+            assert!(dist(x[e[0]], x[e[1]]) <= 1.05 * s, "{}", sheet.name);
+        }
+    }
+    // The ring and the three commissure posts are copies of the aorta's points.
+    let joint = h
+        .joints
+        .iter()
+        .find(|j| j.parts == [PartId::AorticValve, PartId::Aorta])
+        .unwrap();
+    assert_eq!(joint.pairs.len(), ring.valve.len() + 3);
+    let ao = h.aorta.structure.points();
+    for &[i, j] in &joint.pairs {
+        assert_eq!(x[i], ao[j]);
+    }
+    // Above the ring, inside the aorta, around an orifice of 0.6 r_a.
+    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
+    let mut r_min = f64::INFINITY;
+    for &q in x {
+        assert!(q[2] >= c[2] - 1e-12 && radial(q) <= r_a + 1e-9, "{q:?}");
+        r_min = r_min.min(radial(q));
+    }
+    assert!(
+        (r_min - 0.6 * r_a).abs() < 0.02 * r_a,
+        "orifice radius {r_min}"
+    );
+    // Each free edge is long enough to reach the centre and back: the boundary edges of a
+    // cusp off the wall (the ring and the commissure lines lie on it, at r_a).
+    for sheet in &h.aortic_valve.sheets {
+        let mut count = std::collections::HashMap::new();
+        for t in &sheet.triangles {
+            for i in 0..3 {
+                let (a, b) = (t[i], t[(i + 1) % 3]);
+                *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
+            }
+        }
+        let length: f64 = count
+            .iter()
+            .filter(|(e, n)| **n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
+            .map(|(e, _)| dist(x[e[0]], x[e[1]]))
+            .sum();
+        assert!(length >= 2.0 * r_a, "{}: free edge {length}", sheet.name);
+    }
+    // Cusps taller than the aorta are refused, naming the field.
+    p.aorta.length = 0.8;
+    let err = left_heart(&p).unwrap_err().to_string();
+    assert!(err.contains("aortic_valve.cusp_height"), "{err}");
+}

@@ -21,13 +21,54 @@
 //! aortic wall without stretching their fibers. (Arcs of constant radius about the centre, an
 //! earlier layout, lock the valve shut: opening moves them outwards and stretches them.)
 //! Rows share the commissure points and are joined by zippers (radial links).
+//!
+//! # Built open (`open_radius > 0`)
+//!
+//! Valves built closed stay glued at coarse grids (two sheets much closer than the kernel's
+//! support move with one interpolated velocity, and the force that would pull them apart is
+//! nearly a gradient normal to the slit, which the projection takes up as pressure). The open
+//! build starts from the other end: the cusps stand in the aorta, above the ring, and leave a
+//! central orifice of radius `r_e = open_radius r_a`, with a pocket between each cusp and the
+//! aortic wall for the backflow to fill. Cusp `k` still spans the ring arc from commissure
+//! `A` to `B`; its commissure posts stand on the wall at the height `H` (the cusp height,
+//! rounded to an even row of the aorta's tube), and its row `sigma` in `(0, 1]` runs, in
+//! cylindrical coordinates about the axis,
+//!
+//! ```text
+//! r = r_a - sigma (r_a - r_e) sin(pi lambda),   psi = psi_A + lambda 120 deg,
+//! z = sigma (H - d sin(pi lambda))
+//! ```
+//!
+//! from the commissure line above `A` (on the wall, `r = r_a`) to the one above `B`: the free
+//! edge (`sigma = 1`) hangs between the posts, its middle `d` below them and `r_e` from the
+//! axis. The dip `d` makes the free edge `FREE_EDGE_SLACK` longer than `2 r_a`, the length
+//! from post to centre and back that closing takes; and the cusp's middle, from the ring to
+//! the free edge, must be at least `r_a` long to reach the centre (else the build fails,
+//! naming `cusp_height`). So the cusps can fold in to close without stretching (the links are
+//! cables). Neighbouring cusps share the commissure lines, whose top points (the commissure
+//! posts) are copies of the aorta's tube points there ([`AorticBuild::posts`]).
 
 use std::f64::consts::PI;
 
 use super::layout::Layout;
 use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, resample, zip, zip_gap};
-use super::{LeftHeartParams, PartId};
+use super::vessels::TubeRows;
+use super::{HeartError, LeftHeartParams, PartId};
+
+/// How much longer than `2 r_a` the free edge of a cusp built open is.
+pub(crate) const FREE_EDGE_SLACK: f64 = 0.01;
+
+/// A valve point that is a copy of a point of the aorta's tube.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Post {
+    /// The point in the valve.
+    pub point: usize,
+    /// Its row in the tube (row 0 the ring).
+    pub row: usize,
+    /// Its index in that row.
+    pub column: usize,
+}
 
 /// The built aortic valve before the final translation.
 #[derive(Debug)]
@@ -35,10 +76,15 @@ pub(crate) struct AorticBuild {
     pub part: PartBuilder,
     /// The ring copy (`RingGeom::points` order).
     pub ring: Vec<usize>,
+    /// The commissure posts of a valve built open (none for the closed build).
+    pub posts: Vec<Post>,
 }
 
 /// Builds the aortic valve in local coordinates.
-pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> AorticBuild {
+pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
+    if p.aortic_valve.open_radius > 0.0 {
+        return open_valve(p, lay);
+    }
     let av = &p.aortic_valve;
     let g = &lay.aortic;
     let s = lay.s;
@@ -117,5 +163,152 @@ pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> AorticBuild {
         }
         pb.sheets.push(sheet);
     }
-    AorticBuild { part: pb, ring }
+    Ok(AorticBuild {
+        part: pb,
+        ring,
+        posts: Vec::new(),
+    })
+}
+
+/// The length of a polyline through `f(i / M)`, `i = 0..=M`.
+fn curve_length(f: impl Fn(f64) -> [f64; 3]) -> f64 {
+    const M: usize = 4096;
+    (0..M)
+        .map(|i| {
+            let (a, b) = (f(i as f64 / M as f64), f((i + 1) as f64 / M as f64));
+            ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+        })
+        .sum()
+}
+
+/// The dip `d` of the open build's free edge that makes it `2 (1 + FREE_EDGE_SLACK) r_a`
+/// long (`0` if it is already longer undipped).
+fn free_edge_dip(r_a: f64, r_e: f64) -> f64 {
+    let length = |d: f64| {
+        curve_length(|lam| {
+            let (f, psi) = ((PI * lam).sin(), lam * 2.0 * PI / 3.0);
+            let r = r_a - (r_a - r_e) * f;
+            [r * psi.cos(), r * psi.sin(), -d * f]
+        })
+    };
+    let target = 2.0 * (1.0 + FREE_EDGE_SLACK) * r_a;
+    // The length grows with d, past any target by d = 2 r_a.
+    let (mut lo, mut hi) = (0.0, 2.0 * r_a);
+    if length(lo) >= target {
+        return 0.0;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if length(mid) >= target {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// The open build (see the module documentation).
+fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
+    let av = &p.aortic_valve;
+    let g = &lay.aortic;
+    let s = lay.s;
+    let mut pb = PartBuilder::new(PartId::AorticValve);
+    let ring = pb.extend(g.points());
+    let r_a = g.radius;
+    let r_e = av.open_radius * r_a;
+    let tube = TubeRows::new(g, p.aorta.length, s);
+    // The posts sit on an even row of the tube (its points there lie on the ring's angles).
+    let top = ((0.5 * av.cusp_height * r_a / tube.dz).round() as usize).max(1) * 2;
+    if top >= tube.count {
+        return Err(HeartError::Geometry {
+            field: "aortic_valve.cusp_height".into(),
+            value: av.cusp_height,
+            problem: format!(
+                "the cusps reach {:.3} cm up the aorta, which is {} cm long (its cap is on row {} of {:.3} cm)",
+                tube.dz * top as f64,
+                p.aorta.length,
+                tube.count,
+                tube.dz
+            ),
+        });
+    }
+    let height = tube.dz * top as f64;
+    let dip = free_edge_dip(r_a, r_e);
+    let reach = (r_a - r_e).hypot(height - dip);
+    if reach < r_a {
+        return Err(HeartError::Geometry {
+            field: "aortic_valve.cusp_height".into(),
+            value: av.cusp_height,
+            problem: format!(
+                "the cusps' middle, {reach:.3} cm from the ring to the free edge (posts {height:.3} cm \
+                 high, free edge dipping {dip:.3} cm), does not reach the centre, {r_a} cm away"
+            ),
+        });
+    }
+    let step = ZIP_ROW * s;
+    let third = g.count / 3;
+    let st = Stiffness {
+        fiber: av.fiber_stiffness,
+        cross: av.cross_stiffness,
+    };
+    let c = g.center;
+    let at = |r: f64, psi: f64, z: f64| [c[0] + r * psi.cos(), c[1] + r * psi.sin(), c[2] + z];
+    let ring_chord = 2.0 * r_a * (PI / g.count as f64).sin();
+    let limit = (ZIP_GAP * s).min(zip_gap(ring_chord, step, s));
+    let rows = (reach / limit).ceil() as usize;
+    // The commissure lines: row j of line k above ring point k * third; the top one a copy of
+    // the tube's point.
+    let mut posts = Vec::new();
+    let lines: Vec<Vec<usize>> = (0..3)
+        .map(|k| {
+            let m = k * third;
+            let mut line = vec![ring[m]];
+            for j in 1..rows {
+                let z = height * j as f64 / rows as f64;
+                line.push(pb.push(at(r_a, g.angle(m), z)));
+            }
+            let post = pb.push(tube.point(g, top, m));
+            posts.push(Post {
+                point: post,
+                row: top,
+                column: m,
+            });
+            line.push(post);
+            line
+        })
+        .collect();
+    for k in 0..3 {
+        let (left, right) = (&lines[k], &lines[(k + 1) % 3]);
+        let (psi_a, span) = (g.angle(k * third), 2.0 * PI / 3.0);
+        let mut sheet = SheetBuilder::new(format!("cusp {k}"), false, st);
+        let mut prev: Vec<usize> = (0..=third)
+            .map(|m| ring[(k * third + m) % g.count])
+            .collect();
+        sheet.mark_row(&prev, false, Kind::Fiber(1.0));
+        for j in 1..=rows {
+            let sigma = j as f64 / rows as f64;
+            let point = |lam: f64| {
+                let f = (PI * lam).sin();
+                let r = r_a - sigma * (r_a - r_e) * f;
+                at(r, psi_a + lam * span, sigma * (height - dip * f))
+            };
+            let pts = resample(point, step);
+            let mut row = vec![left[j]];
+            row.extend(pb.extend(pts[1..pts.len() - 1].iter().copied()));
+            row.push(right[j]);
+            sheet.mark_row(&row, false, Kind::Fiber(1.0));
+            sheet.triangles.extend(zip(&prev, &row, &pb.points, false));
+            prev = row;
+        }
+        // The commissure lines carry the cusps' pull to the posts.
+        sheet.mark_row(left, false, Kind::Fiber(1.0));
+        sheet.mark_row(right, false, Kind::Fiber(1.0));
+        pb.sheets.push(sheet);
+    }
+    Ok(AorticBuild {
+        part: pb,
+        ring,
+        posts,
+    })
 }

@@ -55,7 +55,10 @@
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by
-//!   `belly_depth` ring radii.
+//!   `belly_depth` ring radii. Or (`open_radius > 0`) built open: the cusps stand in the
+//!   aorta, their free edges hanging between three commissure posts on the aortic wall
+//!   (`cusp_height` ring radii up) around a central orifice of `open_radius` ring radii, with
+//!   a pocket behind each cusp that the backflow fills to close it (see `aortic`).
 //! - **Aorta and pulmonary veins.** Vertical tubes (the aorta of the aortic ring's radius,
 //!   `count` veins on the roof) with flat caps: blind ends where the sink and the sources go.
 //!   The caps are held at their initial positions by [`Tethers`] (`anchor_stiffness`, the
@@ -245,7 +248,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
     let mut lv = ventricle::ventricle(p, &lay)?;
     let mut la = atrium::atrium(p, &lay)?;
     let mut mv = mitral::mitral_valve(p, &lay, &lv.part.points, &lv.cavity);
-    let mut av = aortic::aortic_valve(p, &lay);
+    let mut av = aortic::aortic_valve(p, &lay)?;
 
     let mut ao = PartBuilder::new(PartId::Aorta);
     let ao_ring = ao.extend(lay.aortic.points());
@@ -253,7 +256,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         fiber: p.aorta.fiber_stiffness,
         cross: p.aorta.cross_stiffness,
     };
-    let (mut sink, cap) = vessels::capped_tube(
+    let aorta = vessels::capped_tube(
         &mut ao,
         &ao_ring,
         &lay.aortic,
@@ -262,7 +265,8 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         st,
         "aorta",
     );
-    ao.anchor(&cap, p.aorta.anchor_stiffness);
+    ao.anchor(&aorta.cap, p.aorta.anchor_stiffness);
+    let mut sink = aorta.inside;
 
     let mut pv = PartBuilder::new(PartId::PulmonaryVeins);
     let pvp = &p.pulmonary_veins;
@@ -274,10 +278,9 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
     let mut sources = Vec::new();
     for (i, g) in lay.veins.iter().enumerate() {
         let ring = pv.extend(g.points());
-        let (inside, cap) =
-            vessels::capped_tube(&mut pv, &ring, g, pvp.length, s, st, &format!("vein {i}"));
-        pv.anchor(&cap, pvp.anchor_stiffness);
-        sources.push(inside);
+        let vein = vessels::capped_tube(&mut pv, &ring, g, pvp.length, s, st, &format!("vein {i}"));
+        pv.anchor(&vein.cap, pvp.anchor_stiffness);
+        sources.push(vein.inside);
         vein_rings.push(ring);
     }
 
@@ -346,7 +349,14 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         },
         Joint {
             parts: [PartId::AorticValve, PartId::Aorta],
-            pairs: pair(&av.ring, &ao_ring),
+            pairs: pair(&av.ring, &ao_ring)
+                .into_iter()
+                .chain(
+                    av.posts
+                        .iter()
+                        .map(|post| [post.point, aorta.rows[post.row][post.column]]),
+                )
+                .collect(),
         },
     ];
     for (a, b) in la.veins.iter().zip(&vein_rings) {

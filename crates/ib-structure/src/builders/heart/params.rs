@@ -189,8 +189,17 @@ pub struct AorticValveParams {
     /// Depth of each cusp's belly below the ring plane, as a fraction of the ring radius, in
     /// `[0, 1]`.
     pub belly_depth: f64,
-    /// Gap between the free edges of neighbouring cusps, in units of `spacing`, in `(0, 4]`.
+    /// Gap between the free edges of neighbouring cusps, in units of `spacing`, in `(0, 4]`
+    /// (the closed build).
     pub coaptation_gap: f64,
+    /// 0 (the default): the cusps are built closed. In `(0, 0.9]`: built open, standing in
+    /// the aorta with a central orifice of this fraction of the ring radius (see the
+    /// builder's `aortic` module).
+    pub open_radius: f64,
+    /// Height of the commissure posts of cusps built open, as a fraction of the ring radius, in
+    /// `(0, 3]`; rounded to an even row of the aorta's tube. It must leave the cusps long
+    /// enough to reach the centre (the build says so if not).
+    pub cusp_height: f64,
     /// Circumferential fiber membrane stiffness, dyn/cm.
     pub fiber_stiffness: f64,
     /// Radial membrane stiffness, dyn/cm.
@@ -360,6 +369,8 @@ impl Default for LeftHeartParams {
                 ring_radius: 1.0,
                 belly_depth: 0.4,
                 coaptation_gap: 1.0,
+                open_radius: 0.0,
+                cusp_height: 1.5,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
                 fiber_law: SpringLaw::Cable,

@@ -217,6 +217,18 @@ impl LeftHeartParams {
             av.coaptation_gap,
             "a number in (0, 4]",
         )?;
+        require(
+            av.open_radius == 0.0 || (av.open_radius > 0.0 && av.open_radius <= 0.9),
+            "aortic_valve.open_radius",
+            av.open_radius,
+            "0 (built closed) or a number in (0, 0.9]",
+        )?;
+        require(
+            av.cusp_height > 0.0 && av.cusp_height <= 3.0,
+            "aortic_valve.cusp_height",
+            av.cusp_height,
+            "a number in (0, 3]",
+        )?;
         positive("aortic_valve.fiber_stiffness", av.fiber_stiffness)?;
         positive("aortic_valve.cross_stiffness", av.cross_stiffness)?;
 

@@ -15,9 +15,52 @@ use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, strip, zip, zip_gap};
 use crate::vector::{norm, sub};
 
-/// Builds a capped tube over the ring copy `bottom` (points of `ring`, in order) and returns
-/// a point inside its blind end (half a radius below the cap on the axis) and the points of
-/// the cap (its rim, the tube's top row, included).
+/// The rows of a tube of `length` over `ring` at spacing `s`: their number above the ring
+/// and the height between them.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TubeRows {
+    /// Rows above the ring (the ring is row 0).
+    pub count: usize,
+    /// Height between rows, cm.
+    pub dz: f64,
+}
+
+impl TubeRows {
+    /// The rows of a tube of `length` over `ring`.
+    pub fn new(ring: &RingGeom, length: f64, s: f64) -> Self {
+        let chord = 2.0 * ring.radius * (PI / ring.count as f64).sin();
+        let dz_max = (s * s - 0.25 * chord * chord).max(0.25 * s * s).sqrt();
+        let count = ((length / dz_max).ceil() as usize).max(1);
+        Self {
+            count,
+            dz: length / count as f64,
+        }
+    }
+
+    /// Point `m` of row `k >= 1` (odd rows are turned by half a step). Every part that shares
+    /// a tube point computes it with this function, so the copies are bitwise identical.
+    pub fn point(&self, ring: &RingGeom, k: usize, m: usize) -> [f64; 3] {
+        let n = ring.count;
+        let off = ring.phase + if k % 2 == 1 { PI / n as f64 } else { 0.0 };
+        let t = off + 2.0 * PI * m as f64 / n as f64;
+        let [cx, cy, cz] = ring.center;
+        let r = ring.radius;
+        [cx + r * t.cos(), cy + r * t.sin(), cz + self.dz * k as f64]
+    }
+}
+
+/// A built capped tube.
+#[derive(Debug)]
+pub(crate) struct Tube {
+    /// A point inside the blind end (half a radius below the cap on the axis).
+    pub inside: [f64; 3],
+    /// The points of the cap (its rim, the tube's top row, included).
+    pub cap: Vec<usize>,
+    /// The rows of the wall, the ring copy first.
+    pub rows: Vec<Vec<usize>>,
+}
+
+/// Builds a capped tube over the ring copy `bottom` (points of `ring`, in order).
 pub(crate) fn capped_tube(
     pb: &mut PartBuilder,
     bottom: &[usize],
@@ -26,23 +69,17 @@ pub(crate) fn capped_tube(
     s: f64,
     st: Stiffness,
     name: &str,
-) -> ([f64; 3], Vec<usize>) {
+) -> Tube {
     let n = ring.count;
     let r = ring.radius;
     let chord = 2.0 * r * (PI / n as f64).sin();
-    let dz_max = (s * s - 0.25 * chord * chord).max(0.25 * s * s).sqrt();
-    let rows_k = ((length / dz_max).ceil() as usize).max(1);
-    let dz = length / rows_k as f64;
+    let tube = TubeRows::new(ring, length, s);
+    let (rows_k, dz) = (tube.count, tube.dz);
     let [cx, cy, cz] = ring.center;
     let mut rows = vec![bottom.to_vec()];
     for k in 1..=rows_k {
-        let off = ring.phase + if k % 2 == 1 { PI / n as f64 } else { 0.0 };
-        let z = cz + dz * k as f64;
-        let row = (0..n).map(|m| {
-            let t = off + 2.0 * PI * m as f64 / n as f64;
-            [cx + r * t.cos(), cy + r * t.sin(), z]
-        });
-        rows.push(pb.extend(row));
+        let row = pb.extend((0..n).map(|m| tube.point(ring, k, m)));
+        rows.push(row);
     }
     let mut wall = SheetBuilder::new(format!("{name} wall"), false, st);
     for k in 0..rows.len() {
@@ -89,5 +126,9 @@ pub(crate) fn capped_tube(
         prev = ring_j;
     }
     pb.sheets.push(cap);
-    ([cx, cy, top_z - 0.5 * r], cap_points)
+    Tube {
+        inside: [cx, cy, top_z - 0.5 * r],
+        cap: cap_points,
+        rows,
+    }
 }
