@@ -218,6 +218,11 @@ fn run() -> anyhow::Result<()> {
     match Cli::parse().command {
         Command::Check { case: path } => {
             let case = case::load(&path)?;
+            // The plan lists a heart only if it builds; say why it does not.
+            if let Some(spec) = &case.heart {
+                ib::structure::builders::heart::left_heart(&ib::run::heart::params(spec, &case))
+                    .with_context(|| format!("{}: heart", path.display()))?;
+            }
             println!("{}", Plan::new(&case));
             Ok(())
         }

@@ -221,3 +221,17 @@ fn every_shipped_case_loads() {
     }
     assert!(n >= 5);
 }
+
+#[test]
+fn a_heart_that_does_not_fit_is_refused_by_check() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/heart_left.ron");
+    let text = std::fs::read_to_string(root).unwrap();
+    let e = refused(&text.replace(
+        "    heart: (\n",
+        "    heart: (\n        params: (aortic_valve: (ring_radius: 1.3)),\n",
+    ));
+    assert!(
+        e.contains("aortic_valve.ring_radius") && e.contains("does not fit"),
+        "{e}"
+    );
+}
