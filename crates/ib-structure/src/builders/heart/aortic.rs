@@ -50,7 +50,7 @@
 
 use std::f64::consts::PI;
 
-use super::layout::Layout;
+use super::layout::{Layout, RingGeom};
 use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, resample, zip, zip_gap};
 use super::vessels::TubeRows;
@@ -80,6 +80,42 @@ pub(crate) struct AorticBuild {
     pub posts: Vec<Post>,
 }
 
+/// What both builds share: the meshing steps and the cusps' stiffness.
+struct Frame {
+    /// In-row spacing of the cusps' rows.
+    step: f64,
+    /// Ring points per cusp.
+    third: usize,
+    /// The cusps' membrane stiffness.
+    st: Stiffness,
+    /// The largest gap between rows (the zipper's limit, and the first row's next to the
+    /// ring's chords).
+    limit: f64,
+}
+
+impl Frame {
+    fn new(p: &LeftHeartParams, lay: &Layout) -> Self {
+        let (g, s, av) = (&lay.aortic, lay.s, &p.aortic_valve);
+        let step = ZIP_ROW * s;
+        let ring_chord = 2.0 * g.radius * (PI / g.count as f64).sin();
+        Self {
+            step,
+            third: g.count / 3,
+            st: Stiffness {
+                fiber: av.fiber_stiffness,
+                cross: av.cross_stiffness,
+            },
+            limit: (ZIP_GAP * s).min(zip_gap(ring_chord, step, s)),
+        }
+    }
+}
+
+/// The point at radius `r`, angle `psi` and height `z` about the ring's centre.
+fn at(g: &RingGeom, r: f64, psi: f64, z: f64) -> [f64; 3] {
+    let c = g.center;
+    [c[0] + r * psi.cos(), c[1] + r * psi.sin(), c[2] + z]
+}
+
 /// Builds the aortic valve in local coordinates.
 pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
     if p.aortic_valve.open_radius > 0.0 {
@@ -94,18 +130,11 @@ pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBu
     let r_a = g.radius;
     let r_apex = 0.5 * gap / (PI / 3.0).sin();
     let depth = av.belly_depth * r_a;
-    let step = ZIP_ROW * s;
-    let third = g.count / 3;
-    let st = Stiffness {
-        fiber: av.fiber_stiffness,
-        cross: av.cross_stiffness,
-    };
-    let c = g.center;
-    let at = |r: f64, psi: f64, z: f64| [c[0] + r * psi.cos(), c[1] + r * psi.sin(), c[2] + z];
+    let fr = Frame::new(p, lay);
+    let (step, third, st, limit) = (fr.step, fr.third, fr.st, fr.limit);
+    let at = |r: f64, psi: f64, z: f64| at(g, r, psi, z);
     // Rows: as many as keep the gap between neighbouring rows at mid-span below the zipper's
     // limit (the first one below the limit next to the ring's chords).
-    let ring_chord = 2.0 * r_a * (PI / g.count as f64).sin();
-    let limit = (ZIP_GAP * s).min(zip_gap(ring_chord, step, s));
     let mid = |sigma: f64| {
         let r = r_a + sigma * (r_apex - r_a);
         [r, -depth * (PI * sigma).sin()]
@@ -134,7 +163,7 @@ pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBu
                 lerp(apex, pbb, 2.0 * lam - 1.0)
             };
             let mut q = lerp(arc, edge, sigma);
-            q[2] = c[2] - depth * (PI * sigma).sin() * (PI * lam).sin();
+            q[2] = g.center[2] - depth * (PI * sigma).sin() * (PI * lam).sin();
             q
         };
         let (a, b) = (ring[ia], ring[ib]);
@@ -246,16 +275,9 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
             ),
         });
     }
-    let step = ZIP_ROW * s;
-    let third = g.count / 3;
-    let st = Stiffness {
-        fiber: av.fiber_stiffness,
-        cross: av.cross_stiffness,
-    };
-    let c = g.center;
-    let at = |r: f64, psi: f64, z: f64| [c[0] + r * psi.cos(), c[1] + r * psi.sin(), c[2] + z];
-    let ring_chord = 2.0 * r_a * (PI / g.count as f64).sin();
-    let limit = (ZIP_GAP * s).min(zip_gap(ring_chord, step, s));
+    let fr = Frame::new(p, lay);
+    let (step, third, st, limit) = (fr.step, fr.third, fr.st, fr.limit);
+    let at = |r: f64, psi: f64, z: f64| at(g, r, psi, z);
     let rows = (reach / limit).ceil() as usize;
     // The commissure lines: row j of line k above ring point k * third; the top one a copy of
     // the tube's point.
