@@ -72,11 +72,48 @@
 //! - The aortic ring has a radius of 4h at 64^3, 3h at 48^3. The resolved models this one
 //!   follows (Griffith 2012) put several times more cells across the valve.
 //!
-//! What remains: valves that open by moving far more than the kernel's support. Candidates:
-//! cusps built open against a sinus bulge of the aortic root (closed by the backflow getting
-//! behind them), a finer grid (96^3 or 128^3: 3.4x or 8x the cost per step), or a grid
-//! locally refined at the valves. Then the three-beat run. A 64^3 beat costs ~22 minutes at
-//! 0.078 s per step.
+//! ## Cusps built open (probes of 2026-12-20)
+//!
+//! `aortic_valve.open_radius` builds the cusps open instead (standing in the aorta on three
+//! commissure posts around a central orifice, with a pocket behind each; see the builder's
+//! `aortic` module). Probes with the case's overrides `aortic_valve: (open_radius: R,
+//! cusp_height: 1.5)` and `ventricle.muscle` at stiffness factor 5 and shortening 0.4, IB4,
+//! `ib run` to `end_time` 0.36–0.45 (same columns as above; `aortic 0–0.2 s` includes the
+//! valve's closing: it starts open against the Windkessel's 80 mmHg):
+//!
+//! | grid | mitral | aortic | kick | aortic 0–0.2 s | leak once shut | peak LV (aorta) | aortic fwd | mitral back |
+//! |---|---|---|---|---|---|---|---|---|
+//! | 64^3 | funnel | open 0.6 | 5.1 mL | −3.2 (−2.5 in the first 30 ms) | −4 mL/s at 68 mmHg | 153 (80) mmHg | 14.5 mL (to 0.41 s; peak 167 mL/s) | −22.0 |
+//! | 64^3 | funnel | open 0.75 | 5.0 | −7.8 (to 0.13 s) | −15 to −35 mL/s: not shut | — | — | — |
+//! | 64^3 | funnel, no slits, posterior 1.9 | open 0.6 | 5.1 | −3.2 | as row 1 | stopped at 0.27 s | — | −5.3 by 0.27 s (row 1: −5.2) |
+//! | 64^3 | funnel, no slits, anterior 2.4, posterior 1.2 | open 0.6 | 5.0 | −3.2 | as 0.6 | 142 (73) | 11.8 (to 0.38 s) | −29.0 |
+//! | 96^3 | funnel | open 0.6 | 6.6 | −5.9 | −10 to −16 mL/s at 65 mmHg | 149 (123 at 0.34 s) | 13.7 (to 0.36 s; peak 221 mL/s) | −26.9 (to 0.36 s; 350 mL/s at 140 mmHg) |
+//!
+//! What this says:
+//! - The open cusps let the most blood out of any valve built here (14.5 mL by 0.41 s against
+//!   9.8 for the best closed build), but they do not close by coaptation. Under the backflow
+//!   the bellies sag towards the ventricle and pull the free edges taut into straight chords
+//!   between the posts (pictures of the valve's points at 0.1 and 0.25 s): the orifice stays
+//!   about as built, 1.2 cm across. At 64^3 that is 4.8 h, and the cusps' forces, spread over
+//!   the kernel's 4 h, plug it: the pressure falls from the aorta's to the ventricle's over
+//!   ~1 cm through the open orifice (slices of the pressure field at 0.1 s), and the "seal"
+//!   leaks 4 mL/s. Open it to 1.5 cm (6 h, `open_radius` 0.75) and it leaks 15–35 mL/s; refine
+//!   to 96^3 (7.2 h) and it leaks 10–16 mL/s. The same plugging makes it stenotic in systole:
+//!   70–80 mmHg across it at 150 mL/s, an effective orifice of ~0.37 cm^2 of the 1.13 built;
+//!   at 96^3 the gradient falls to ~26 mmHg and the aorta reaches 123 mmHg.
+//! - The mitral funnel is the larger loss: in systole the anterior leaflet swings up into the
+//!   ring plane while the posterior one hangs along the wall, and 130–280 mL/s flow back
+//!   through the crescent between them at 140 mmHg (−22 mL by 0.41 s; at 96^3 350 mL/s, −27 mL
+//!   by 0.36 s: a finer grid does not close it). Closing the commissural slits does not change
+//!   it; a longer anterior and shorter posterior leaflet make it worse.
+//!
+//! What remains: valves whose closed state the flow can reach at a resolution where the
+//! closed slit is not a kernel-wide plug. Candidates: cusps with radial fibers that keep the
+//! bellies from sagging, so the backflow swings the free edges in instead of pulling them
+//! taut; mitral leaflets whose closed shapes meet (the posterior one reaching the anterior's
+//! free edge); a grid locally refined at the valves. Then the three-beat run. A 64^3 beat
+//! costs ~22 minutes at 0.078 s per step; the 96^3 probe ran 0.36 s in 30 minutes (two
+//! threads, the machine shared), ~70 minutes per beat.
 
 mod metrics;
 mod pictures;
