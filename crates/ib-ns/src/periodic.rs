@@ -5,7 +5,7 @@ use crate::params::FluidParams;
 use crate::solver::FluidSolver;
 use crate::spectral::RealFftNd;
 use crate::state::{FluidState, Forcing, StepInfo};
-use crate::symbols::Symbols;
+use crate::symbols::{Coefficients, Symbols};
 use ib_grid::ops::{advection, divergence, laplacian_face_row};
 use ib_grid::par::BLOCK;
 use ib_grid::{Boundary, CellField, FaceVector, Grid, Location};
@@ -101,14 +101,13 @@ impl<const D: usize> Spectral<D> {
             });
             self.fft.forward_axes(&mut self.spec_p);
         }
-        self.symbols.solve(
-            &mut self.spec_u,
-            &mut self.spec_p,
-            forcing.source.is_some(),
-            a_impl,
+        let c = Coefficients {
+            with_source: forcing.source.is_some(),
+            a0: a_impl,
             b,
-            self.scale,
-        );
+            scale: self.scale,
+        };
+        self.symbols.solve(&mut self.spec_u, &mut self.spec_p, c);
     }
 
     /// `max |D u - s|` over the cells (`s = 0` without a source), through `self.div`.
@@ -492,8 +491,13 @@ mod phase_profile {
                 sp.fft.forward_axes(&mut sp.spec_u[d]);
             }
             stamps[3] = Instant::now();
-            sp.symbols
-                .solve(&mut sp.spec_u, &mut sp.spec_p, false, 1.0, 0.1, 1.0);
+            let c = Coefficients {
+                with_source: false,
+                a0: 1.0,
+                b: 0.1,
+                scale: 1.0,
+            };
+            sp.symbols.solve(&mut sp.spec_u, &mut sp.spec_p, c);
             stamps[4] = Instant::now();
             for d in 0..D {
                 sp.fft

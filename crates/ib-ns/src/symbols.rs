@@ -39,6 +39,19 @@ pub(crate) struct Symbols<const D: usize> {
     grad: [Vec<Complex<f64>>; D],
 }
 
+/// The coefficients of the per-mode solve ([`Symbols::solve`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Coefficients {
+    /// Whether `p` holds a source `s` on entry.
+    pub with_source: bool,
+    /// `rho/dt + drag/2`.
+    pub a0: f64,
+    /// `mu/2`.
+    pub b: f64,
+    /// Multiplies every output (the inverse-FFT normalization).
+    pub scale: f64,
+}
+
 impl<const D: usize> Symbols<D> {
     /// Tables for a real grid of `n` cells of side `h` and the half spectrum of shape
     /// `half_shape`.
@@ -76,16 +89,12 @@ impl<const D: usize> Symbols<D> {
     }
 
     /// Solves every mode in place: `u[d]` holds `r_d` on entry and `u_d` on exit; `p` holds `s`
-    /// on entry when `with_source` (anything otherwise) and `p` on exit. Every output is
-    /// multiplied by `scale` (the inverse-FFT normalization); `a0 = rho/dt + drag/2`, `b = mu/2`.
+    /// on entry when `c.with_source` (anything otherwise) and `p` on exit.
     pub(crate) fn solve(
         &self,
         u: &mut [Vec<Complex<f64>>; D],
         p: &mut [Complex<f64>],
-        with_source: bool,
-        a0: f64,
-        b: f64,
-        scale: f64,
+        c: Coefficients,
     ) {
         let hs = self.half_shape;
         let m = hs[D - 1];
@@ -103,8 +112,7 @@ impl<const D: usize> Symbols<D> {
                 .map(|it| it.next().expect("one chunk per block"));
             (k * block, ub, ps.next().expect("one chunk per block"))
         });
-        let solve =
-            |(r0, ub, pb): Block<'_, D>| self.solve_rows(r0, ub, pb, with_source, a0, b, scale);
+        let solve = |(r0, ub, pb): Block<'_, D>| self.solve_rows(r0, ub, pb, c);
         if blocks > 1 {
             items.par_bridge().for_each(solve);
         } else {
@@ -113,17 +121,19 @@ impl<const D: usize> Symbols<D> {
     }
 
     /// [`solve`](Self::solve) for the rows `r0 ..` of the half spectrum that `u` and `p` hold.
-    #[allow(clippy::too_many_arguments)]
     fn solve_rows(
         &self,
         r0: usize,
         mut u: [&mut [Complex<f64>]; D],
         p: &mut [Complex<f64>],
-        with_source: bool,
-        a0: f64,
-        b: f64,
-        scale: f64,
+        c: Coefficients,
     ) {
+        let Coefficients {
+            with_source,
+            a0,
+            b,
+            scale,
+        } = c;
         let hs = self.half_shape;
         let m = hs[D - 1];
         let last = D - 1;
