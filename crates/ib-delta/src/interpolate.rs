@@ -4,8 +4,11 @@
 //! in chunks of [`CHUNK`] points ([`in_chunks`]); each value is the same sum whichever task
 //! computes it, so the result is bit-identical for any number of threads and to the serial
 //! loop. The tasks run the loop with the instruction set choice of the calling thread
-//! ([`Isa`]).
+//! ([`Isa`]). In 3D, scattered points are visited in tile order ([`crate::bins`]), each
+//! value written back to its own point: the same sums, the same bits.
 
+use crate::bins::with_outputs;
+use crate::clearance::Geometry;
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
@@ -18,20 +21,25 @@ use std::marker::PhantomData;
 /// Points per task of a parallel interpolation; at most this many run as one serial loop.
 const CHUNK: usize = 1024;
 
-/// Runs `body` on the points `x` and their outputs `out`: at once for up to [`CHUNK`]
-/// points, else in chunks of [`CHUNK`] on the rayon pool.
-fn in_chunks<T: Send, const D: usize>(
+/// Runs `body` on the points `x` and their outputs `out` (in tile order when they are
+/// scattered, [`with_outputs`]): at once for up to [`CHUNK`] points, else in chunks of
+/// [`CHUNK`] on the rayon pool.
+fn in_chunks<T: Send + Copy + 'static, const D: usize>(
+    grid: &Grid<D>,
+    geo: &Geometry<D>,
     x: &[[f64; D]],
     out: &mut [T],
     body: impl Fn(&[[f64; D]], &mut [T]) + Sync,
 ) {
-    if x.len() <= CHUNK {
-        body(x, out);
-    } else {
-        x.par_chunks(CHUNK)
-            .zip(out.par_chunks_mut(CHUNK))
-            .for_each(|(x, out)| body(x, out));
-    }
+    with_outputs(grid, geo, x, out, |x, out| {
+        if x.len() <= CHUNK {
+            body(x, out);
+        } else {
+            x.par_chunks(CHUNK)
+                .zip(out.par_chunks_mut(CHUNK))
+                .for_each(|(x, out)| body(x, out));
+        }
+    });
 }
 
 /// Interpolates a face vector (velocity) at the points, **overwriting** `out`:
@@ -87,7 +95,7 @@ pub fn interpolate_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
     }
     let comps = u.components().each_ref().map(|c| c.as_slice());
     let isa = Isa::current();
-    in_chunks(x, out, |x, out| {
+    in_chunks(grid, &frame.geo, x, out, |x, out| {
         isa.run(InterpolateVector::<K, W, D> {
             frame: &frame,
             comps: &comps,
@@ -247,7 +255,7 @@ fn interpolate_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         "interpolate: the {loc:?} field is not shaped for this grid"
     );
     let isa = Isa::current();
-    in_chunks(x, out, |x, out| {
+    in_chunks(grid, &frame.geo, x, out, |x, out| {
         isa.run(InterpolateScalar::<K, W, D> {
             frame: &frame,
             data,

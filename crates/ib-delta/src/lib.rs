@@ -89,15 +89,17 @@
 //! along axis 0 for IB3 and IB4, 80 for IB6); a spread slab by slab differs from the serial
 //! loop at round-off, an interpolation does not.
 //!
-//! **Cost.** No allocation per point (spreading slab by slab keeps its bucket arrays in a
-//! thread-local buffer reused from call to call; interpolation allocates nothing of its own);
+//! **Cost.** No allocation per point (spreading slab by slab keeps its bucket arrays, and
+//! sorting its permutation and copies, in thread-local buffers reused from call to call);
 //! per point and axis, one evaluation of [`Kernel::weights`] (one square root for IB3, IB4
 //! and IB6), and for a face vector only two weight sets per axis
 //! (normal and tangential stagger) shared by the `D` components. The inner loop runs over
 //! contiguous rows of the last axis. Point order matters for speed: points stored in spatial
-//! order (neighbours next to each other) keep the stencil rows in cache; in 3D a scattered
-//! order such as a Fibonacci sphere's runs about half as fast as the same points sorted by
-//! cell. The grid coordinate is computed as `(X - origin) * (1/h) - stagger`, equal to
+//! order (neighbours next to each other) keep the stencil rows in cache. Large calls on
+//! scattered points (a Fibonacci sphere, a shuffled list; judged from a sample of
+//! consecutive pairs) visit them tile by tile of the grid instead, through sorted copies in
+//! reused thread-local buffers: every spread, and the interpolations in 3D (see the source of
+//! the `bins` module). The grid coordinate is computed as `(X - origin) * (1/h) - stagger`, equal to
 //! `Grid::grid_coordinate` up to rounding.
 //!
 //! ## Example
@@ -152,6 +154,7 @@
 //! ```
 #![forbid(unsafe_code)]
 
+mod bins;
 mod clearance;
 mod error;
 mod frame;
@@ -159,12 +162,15 @@ mod interpolate;
 mod kernel;
 mod kernels;
 mod kind;
+mod scratch;
 mod simd;
 mod slabs;
 mod spread;
 mod stencil;
 mod support;
 
+#[doc(hidden)]
+pub use bins::sorted_calls;
 pub use clearance::{MAX_PERIODIC_CELLS, check_clearance};
 pub use error::DeltaError;
 pub use interpolate::{

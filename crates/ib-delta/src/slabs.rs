@@ -83,7 +83,7 @@ pub(crate) const MIN_SLABS: usize = 4;
 
 /// Beyond this distance from the origin, in cells, a point's key is not computed (its stencil
 /// is not tied to it); it joins the seam. Below `2^51`, where `floor_split` is exact.
-const FAR: f64 = 1_125_899_906_842_624.0; // 2^50
+pub(crate) const FAR: f64 = 1_125_899_906_842_624.0; // 2^50
 
 /// The slabs of axis 0 for a kernel of a given width on a grid.
 #[derive(Clone, Copy, Debug)]

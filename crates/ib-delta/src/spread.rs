@@ -3,8 +3,11 @@
 //! Large spreads run on the rayon pool, slab by slab of a fixed decomposition of the grid
 //! ([`crate::slabs`]): the result is bit-identical for any number of threads. The point loop
 //! is one, [`SlabLoop::run`], whether it covers all points on the whole field (the plain
-//! serial loop, small problems) or one slab's points on that slab's window.
+//! serial loop, small problems) or one slab's points on that slab's window. Scattered points
+//! are first copied, with their values, into tile order ([`crate::bins`]).
 
+use crate::bins::with_values;
+use crate::clearance::Geometry;
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
 use crate::kind::{KernelKind, dispatch};
@@ -66,19 +69,35 @@ pub fn spread_vector_with<K: Kernel<W>, const W: usize, const D: usize>(
             "spread_vector: component {d} of the field is not shaped for this grid"
         );
     }
-    let lp = SpreadVector::<K, W, D> {
-        isa: Isa::current(),
-        frame: &frame,
-        x,
-        values,
-        scale: 1.0 / grid.cell_volume(),
-        kernel: PhantomData,
-    };
     let planes = frame.shapes.map(|s| s[0]);
     let comps = f.components_mut().each_mut().map(|c| c.as_mut_slice());
-    with_plan(grid, &frame.geo, W, x, |plan| match plan {
-        Some(plan) => plan.spread(comps, planes, &lp),
-        None => lp.run(std::iter::once(0..x.len()), comps, Whole),
+    with_values(grid, &frame.geo, x, values, |x, values| {
+        let lp = SpreadVector::<K, W, D> {
+            isa: Isa::current(),
+            frame: &frame,
+            x,
+            values,
+            scale: 1.0 / grid.cell_volume(),
+            kernel: PhantomData,
+        };
+        run_slabs(grid, &frame.geo, W, x, comps, planes, &lp);
+    });
+}
+
+/// Spreads the points `x` with `lp` into the `C` arrays `data` (`planes[c]` planes along axis
+/// 0), slab by slab when [`with_plan`] gives a plan, else by the plain serial loop.
+fn run_slabs<const D: usize, const C: usize, L: SlabLoop<C>>(
+    grid: &Grid<D>,
+    geo: &Geometry<D>,
+    width: usize,
+    x: &[[f64; D]],
+    data: [&mut [f64]; C],
+    planes: [usize; C],
+    lp: &L,
+) {
+    with_plan(grid, geo, width, x, |plan| match plan {
+        Some(plan) => plan.spread(data, planes, lp),
+        None => lp.run(std::iter::once(0..x.len()), data, Whole),
     });
 }
 
@@ -261,17 +280,16 @@ fn spread_scalar<K: Kernel<W>, const W: usize, const D: usize>(
         shape, frame.shape,
         "spread: the {loc:?} field is not shaped for this grid"
     );
-    let lp = SpreadScalar::<K, W, D> {
-        isa: Isa::current(),
-        frame: &frame,
-        x,
-        values,
-        scale: 1.0 / grid.cell_volume(),
-        kernel: PhantomData,
-    };
-    with_plan(grid, &frame.geo, W, x, |plan| match plan {
-        Some(plan) => plan.spread([data], [frame.shape[0]], &lp),
-        None => lp.run(std::iter::once(0..x.len()), [data], Whole),
+    with_values(grid, &frame.geo, x, values, |x, values| {
+        let lp = SpreadScalar::<K, W, D> {
+            isa: Isa::current(),
+            frame: &frame,
+            x,
+            values,
+            scale: 1.0 / grid.cell_volume(),
+            kernel: PhantomData,
+        };
+        run_slabs(grid, &frame.geo, W, x, [data], [frame.shape[0]], &lp);
     });
 }
 
