@@ -107,7 +107,7 @@ impl<const D: usize> Tiles<D> {
         let mut tile = 0;
         for e in 0..D {
             let g = geo.coordinate(x, e);
-            if !(g.abs() < FAR) {
+            if g.is_nan() || g.abs() >= FAR {
                 return self.count();
             }
             let (k, _) = floor_split(g);

@@ -26,7 +26,10 @@ pub(crate) fn with_scratch<T: 'static, R>(f: impl FnOnce(&mut Vec<T>) -> R) -> R
     out
 }
 
-/// The first vector of `T` in the pool, removed from it, or a new one.
+/// The first vector of `T` in the pool, removed from it, or a new one. Boxed: the pool keeps
+/// it as `Box<dyn Any>`, and the box comes and goes with the vector instead of being
+/// allocated at every return.
+#[allow(clippy::box_collection)]
 fn take<T: 'static>() -> Box<Vec<T>> {
     POOL.with_borrow_mut(|pool| {
         let at = pool.iter().position(|b| b.is::<Vec<T>>());
