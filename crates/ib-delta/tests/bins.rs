@@ -6,12 +6,9 @@
 
 mod common;
 
-use common::{Rng, fill, random_cell, random_face, random_face_vector};
-use ib_delta::{
-    KernelKind, check_clearance, interpolate_cell, interpolate_face, interpolate_vector,
-    sorted_calls, spread_cell, spread_face, spread_vector,
-};
-use ib_grid::{Boundary, CellField, FaceField, FaceVector, Grid, Side};
+use common::{Rng, fill, run_all, spreads};
+use ib_delta::{KernelKind, check_clearance, interpolate_vector, sorted_calls, spread_vector};
+use ib_grid::{Boundary, FaceVector, Grid, Side};
 use rand::{RngExt, SeedableRng};
 use std::f64::consts::PI;
 use std::sync::Mutex;
@@ -46,62 +43,6 @@ fn scattered<const D: usize>(kind: KernelKind, grid: &Grid<D>, rng: &mut Rng) ->
         .collect()
 }
 
-/// Every spread and interpolation of `kind` at `x`, in `batch`es of points, all outputs as
-/// flat lists: vector, cell and face spreads first (`2 + D` of them), then interpolations.
-fn run_all<const D: usize>(
-    kind: KernelKind,
-    grid: &Grid<D>,
-    x: &[[f64; D]],
-    v: &[[f64; D]],
-    batch: usize,
-) -> Vec<Vec<f64>> {
-    let vs: Vec<f64> = v.iter().map(|a| a[0]).collect();
-    let mut out = Vec::new();
-    let mut f = FaceVector::zeros(grid);
-    for (xb, vb) in x.chunks(batch).zip(v.chunks(batch)) {
-        spread_vector(kind, grid, xb, vb, &mut f);
-    }
-    out.push(
-        f.components()
-            .iter()
-            .flat_map(|c| c.as_slice().to_vec())
-            .collect(),
-    );
-    let mut c = CellField::zeros(grid);
-    for (xb, vb) in x.chunks(batch).zip(vs.chunks(batch)) {
-        spread_cell(kind, grid, xb, vb, &mut c);
-    }
-    out.push(c.as_slice().to_vec());
-    for axis in 0..D {
-        let mut ff = FaceField::zeros(grid, axis);
-        for (xb, vb) in x.chunks(batch).zip(vs.chunks(batch)) {
-            spread_face(kind, grid, xb, vb, &mut ff);
-        }
-        out.push(ff.as_slice().to_vec());
-    }
-    let u = random_face_vector(grid, 5);
-    let mut ju = vec![[0.0; D]; x.len()];
-    for (xb, ob) in x.chunks(batch).zip(ju.chunks_mut(batch)) {
-        interpolate_vector(kind, grid, &u, xb, ob);
-    }
-    out.push(ju.as_flattened().to_vec());
-    let cf = random_cell(grid, 6);
-    let mut jc = vec![0.0; x.len()];
-    for (xb, ob) in x.chunks(batch).zip(jc.chunks_mut(batch)) {
-        interpolate_cell(kind, grid, &cf, xb, ob);
-    }
-    out.push(jc);
-    for axis in 0..D {
-        let uf = random_face(grid, axis, 7 + axis as u64);
-        let mut jf = vec![0.0; x.len()];
-        for (xb, ob) in x.chunks(batch).zip(jf.chunks_mut(batch)) {
-            interpolate_face(kind, grid, &uf, xb, ob);
-        }
-        out.push(jf);
-    }
-    out
-}
-
 /// For every kernel: the sorted calls (all points at once) against the unsorted reference
 /// (batches), and the sorted path taken by every one of them.
 fn check<const D: usize>(grid: &Grid<D>, seed: u64) {
@@ -112,18 +53,18 @@ fn check<const D: usize>(grid: &Grid<D>, seed: u64) {
         let mut v = vec![[0.0; D]; x.len()];
         fill(&mut rng, v.as_flattened_mut());
         let before = sorted_calls();
-        let sorted = run_all(kind, grid, &x, &v, x.len());
+        let sorted = run_all(kind, grid, &x, &v, None);
         // Every spread; the interpolations in 3D only.
-        let calls = if D == 3 { 2 * (2 + D) } else { 2 + D };
+        let calls = if D == 3 { 2 * spreads(D) } else { spreads(D) };
         assert_eq!(
             sorted_calls() - before,
             calls,
             "{kind} D={D}: not every call on scattered points sorted them"
         );
-        let reference = run_all(kind, grid, &x, &v, BATCH);
+        let reference = run_all(kind, grid, &x, &v, Some(BATCH));
         assert_eq!(sorted_calls() - before, calls, "the batches sorted");
         for (i, (a, b)) in sorted.iter().zip(&reference).enumerate() {
-            if i < 2 + D {
+            if i < spreads(D) {
                 let scale = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
                 assert!(scale > 0.0);
                 for (j, (p, q)) in a.iter().zip(b).enumerate() {

@@ -8,12 +8,9 @@
 
 mod common;
 
-use common::{Rng, fill, random_cell, random_face, random_face_vector};
-use ib_delta::{
-    KernelKind, check_clearance, interpolate_cell, interpolate_face, interpolate_vector,
-    on_baseline, spread_cell, spread_face, spread_vector,
-};
-use ib_grid::{Boundary, CellField, FaceField, FaceVector, Grid, Side};
+use common::{Rng, fill, run_all, spreads};
+use ib_delta::{KernelKind, check_clearance, on_baseline};
+use ib_grid::{Boundary, Grid, Side};
 use rand::{RngExt, SeedableRng};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -28,73 +25,6 @@ const SERIAL_BATCH: usize = 500;
 /// Spreads whose result differs from the serial order in some bit (counted over the whole
 /// test: proves that the slab decomposition ran at all).
 static REORDERED: AtomicUsize = AtomicUsize::new(0);
-
-/// Every spread and interpolation of `kind` at `x`, in `batch`es of points (`None`: all at
-/// once), all outputs as flat lists: spreads first (`SPREADS` of them), then interpolations.
-fn run_all<const D: usize>(
-    kind: KernelKind,
-    grid: &Grid<D>,
-    x: &[[f64; D]],
-    v: &[[f64; D]],
-    batch: Option<usize>,
-) -> Vec<Vec<f64>> {
-    let batch = batch.unwrap_or(x.len());
-    let vs: Vec<f64> = v.iter().map(|a| a[0]).collect();
-    let xb = || x.chunks(batch);
-    let mut spreads = Vec::new();
-    let mut interps = Vec::new();
-
-    let mut f = FaceVector::zeros(grid);
-    for (xb, vb) in xb().zip(v.chunks(batch)) {
-        spread_vector(kind, grid, xb, vb, &mut f);
-    }
-    spreads.push(
-        f.components()
-            .iter()
-            .flat_map(|c| c.as_slice().to_vec())
-            .collect(),
-    );
-    let mut c = CellField::zeros(grid);
-    for (xb, vb) in xb().zip(vs.chunks(batch)) {
-        spread_cell(kind, grid, xb, vb, &mut c);
-    }
-    spreads.push(c.as_slice().to_vec());
-    for axis in 0..D {
-        let mut ff = FaceField::zeros(grid, axis);
-        for (xb, vb) in xb().zip(vs.chunks(batch)) {
-            spread_face(kind, grid, xb, vb, &mut ff);
-        }
-        spreads.push(ff.as_slice().to_vec());
-    }
-
-    let u = random_face_vector(grid, 5);
-    let mut ju = vec![[0.0; D]; x.len()];
-    for (xb, ob) in xb().zip(ju.chunks_mut(batch)) {
-        interpolate_vector(kind, grid, &u, xb, ob);
-    }
-    interps.push(ju.as_flattened().to_vec());
-    let cf = random_cell(grid, 6);
-    let mut jc = vec![0.0; x.len()];
-    for (xb, ob) in xb().zip(jc.chunks_mut(batch)) {
-        interpolate_cell(kind, grid, &cf, xb, ob);
-    }
-    interps.push(jc);
-    for axis in 0..D {
-        let uf = random_face(grid, axis, 7 + axis as u64);
-        let mut jf = vec![0.0; x.len()];
-        for (xb, ob) in xb().zip(jf.chunks_mut(batch)) {
-            interpolate_face(kind, grid, &uf, xb, ob);
-        }
-        interps.push(jf);
-    }
-    spreads.extend(interps);
-    spreads
-}
-
-/// Spreads in the output of [`run_all`]: vector, cell, one face field per axis.
-const fn spreads(d: usize) -> usize {
-    2 + d
-}
 
 fn bits(x: &[f64]) -> Vec<u64> {
     x.iter().map(|a| a.to_bits()).collect()

@@ -2,7 +2,10 @@
 //! fields and a brute-force control implementation of delta_h.
 #![allow(dead_code)]
 
-use ib_delta::KernelKind;
+use ib_delta::{
+    KernelKind, interpolate_cell, interpolate_face, interpolate_vector, spread_cell, spread_face,
+    spread_vector,
+};
 use ib_grid::{CellField, FaceField, FaceVector, Grid, Location, multi_index};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -137,4 +140,71 @@ pub fn points_of<const D: usize>(grid: &Grid<D>, loc: Location) -> Vec<(usize, [
 /// `sum_k |values_k|_1`, the scale of round-off in sums of spread values.
 pub fn l1<const D: usize>(v: &[[f64; D]]) -> f64 {
     v.iter().flatten().map(|a| a.abs()).sum()
+}
+
+/// Every spread and interpolation of `kind` at `x`, in `batch`es of points (`None`: all at
+/// once), all outputs as flat lists: spreads first (`SPREADS` of them), then interpolations.
+pub fn run_all<const D: usize>(
+    kind: KernelKind,
+    grid: &Grid<D>,
+    x: &[[f64; D]],
+    v: &[[f64; D]],
+    batch: Option<usize>,
+) -> Vec<Vec<f64>> {
+    let batch = batch.unwrap_or(x.len());
+    let vs: Vec<f64> = v.iter().map(|a| a[0]).collect();
+    let xb = || x.chunks(batch);
+    let mut spreads = Vec::new();
+    let mut interps = Vec::new();
+
+    let mut f = FaceVector::zeros(grid);
+    for (xb, vb) in xb().zip(v.chunks(batch)) {
+        spread_vector(kind, grid, xb, vb, &mut f);
+    }
+    spreads.push(
+        f.components()
+            .iter()
+            .flat_map(|c| c.as_slice().to_vec())
+            .collect(),
+    );
+    let mut c = CellField::zeros(grid);
+    for (xb, vb) in xb().zip(vs.chunks(batch)) {
+        spread_cell(kind, grid, xb, vb, &mut c);
+    }
+    spreads.push(c.as_slice().to_vec());
+    for axis in 0..D {
+        let mut ff = FaceField::zeros(grid, axis);
+        for (xb, vb) in xb().zip(vs.chunks(batch)) {
+            spread_face(kind, grid, xb, vb, &mut ff);
+        }
+        spreads.push(ff.as_slice().to_vec());
+    }
+
+    let u = random_face_vector(grid, 5);
+    let mut ju = vec![[0.0; D]; x.len()];
+    for (xb, ob) in xb().zip(ju.chunks_mut(batch)) {
+        interpolate_vector(kind, grid, &u, xb, ob);
+    }
+    interps.push(ju.as_flattened().to_vec());
+    let cf = random_cell(grid, 6);
+    let mut jc = vec![0.0; x.len()];
+    for (xb, ob) in xb().zip(jc.chunks_mut(batch)) {
+        interpolate_cell(kind, grid, &cf, xb, ob);
+    }
+    interps.push(jc);
+    for axis in 0..D {
+        let uf = random_face(grid, axis, 7 + axis as u64);
+        let mut jf = vec![0.0; x.len()];
+        for (xb, ob) in xb().zip(jf.chunks_mut(batch)) {
+            interpolate_face(kind, grid, &uf, xb, ob);
+        }
+        interps.push(jf);
+    }
+    spreads.extend(interps);
+    spreads
+}
+
+/// Spreads in the output of [`run_all`]: vector, cell, one face field per axis.
+pub const fn spreads(d: usize) -> usize {
+    2 + d
 }
