@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{Rng, fill, run_all, spreads};
+use common::{Rng, assert_agrees, fill, run_all, spreads};
 use ib_delta::{KernelKind, check_clearance, interpolate_vector, sorted_calls, spread_vector};
 use ib_grid::{Boundary, FaceVector, Grid, Side};
 use rand::{RngExt, SeedableRng};
@@ -63,23 +63,7 @@ fn check<const D: usize>(grid: &Grid<D>, seed: u64) {
         );
         let reference = run_all(kind, grid, &x, &v, Some(BATCH));
         assert_eq!(sorted_calls() - before, calls, "the batches sorted");
-        for (i, (a, b)) in sorted.iter().zip(&reference).enumerate() {
-            if i < spreads(D) {
-                let scale = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
-                assert!(scale > 0.0);
-                for (j, (p, q)) in a.iter().zip(b).enumerate() {
-                    assert!(
-                        (p - q).abs() <= 1e-13 * scale,
-                        "{kind} D={D}: sorted spread {i}[{j}] = {p}, unsorted {q}"
-                    );
-                }
-            } else {
-                assert!(
-                    a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits()),
-                    "{kind} D={D}: sorted interpolation {i} differs from the unsorted one"
-                );
-            }
-        }
+        assert_agrees(kind, D, &sorted, &reference);
     }
 }
 

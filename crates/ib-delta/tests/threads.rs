@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{Rng, fill, run_all, spreads};
+use common::{Rng, assert_agrees, fill, run_all};
 use ib_delta::{KernelKind, check_clearance, on_baseline};
 use ib_grid::{Boundary, Grid, Side};
 use rand::{RngExt, SeedableRng};
@@ -111,26 +111,8 @@ fn check<const D: usize>(grid: &Grid<D>, seed: u64) {
             );
         }
 
-        for (i, (a, b)) in one.iter().zip(&serial).enumerate() {
-            if i < spreads(D) {
-                let scale = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
-                assert!(scale > 0.0);
-                for (j, (p, q)) in a.iter().zip(b).enumerate() {
-                    assert!(
-                        (p - q).abs() <= 1e-13 * scale,
-                        "{kind} D={D}: spread {i}[{j}] = {p}, serial {q}"
-                    );
-                }
-                if bits(a) != bits(b) {
-                    REORDERED.fetch_add(1, Ordering::Relaxed);
-                }
-            } else {
-                assert!(
-                    bits(a) == bits(b),
-                    "{kind} D={D}: interpolation {i} differs from the serial loop"
-                );
-            }
-        }
+        let reordered = assert_agrees(kind, D, &one, &serial);
+        REORDERED.fetch_add(reordered, Ordering::Relaxed);
     }
 }
 

@@ -208,3 +208,30 @@ pub fn run_all<const D: usize>(
 pub const fn spreads(d: usize) -> usize {
     2 + d
 }
+
+/// Asserts that the outputs `got` of [`run_all`] agree with `serial` (the plain serial loop):
+/// the spreads to round-off (`1e-13` of the largest value), the interpolations bit for bit.
+/// Returns how many spreads differ in some bit.
+pub fn assert_agrees(kind: KernelKind, d: usize, got: &[Vec<f64>], serial: &[Vec<f64>]) -> usize {
+    let mut reordered = 0;
+    for (i, (a, b)) in got.iter().zip(serial).enumerate() {
+        let same_bits = a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
+        if i < spreads(d) {
+            let scale = b.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+            assert!(scale > 0.0);
+            for (j, (p, q)) in a.iter().zip(b).enumerate() {
+                assert!(
+                    (p - q).abs() <= 1e-13 * scale,
+                    "{kind} D={d}: spread {i}[{j}] = {p}, serial {q}"
+                );
+            }
+            reordered += usize::from(!same_bits);
+        } else {
+            assert!(
+                same_bits,
+                "{kind} D={d}: interpolation {i} differs from the serial loop"
+            );
+        }
+    }
+    reordered
+}
