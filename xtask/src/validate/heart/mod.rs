@@ -87,6 +87,7 @@
 //! | 64^3 | funnel | open 0.75 | 5.0 | −7.8 (to 0.13 s) | −15 to −35 mL/s: not shut | — | — | — |
 //! | 64^3 | funnel, no slits, posterior 1.9 | open 0.6 | 5.1 | −3.2 | as row 1 | stopped at 0.27 s | — | −5.3 by 0.27 s (row 1: −5.2) |
 //! | 64^3 | funnel, no slits, anterior 2.4, posterior 1.2 | open 0.6 | 5.0 | −3.2 | as 0.6 | 142 (73) | 11.8 (to 0.38 s) | −29.0 |
+//! | 64^3 | funnel narrowed to `free_edge_fraction` 0.55 | open 0.6 | 4.3 | −3.2 | as row 1 | 161 (80) | 17.1 (to 0.45 s) | −7.9 (stops by 0.38 s) |
 //! | 96^3 | funnel | open 0.6 | 6.6 | −5.9 | −10 to −16 mL/s at 65 mmHg | 149 (123 at 0.34 s) | 13.7 (to 0.36 s; peak 221 mL/s) | −26.9 (to 0.36 s; 350 mL/s at 140 mmHg) |
 //!
 //! What this says:
@@ -105,7 +106,10 @@
 //!   ring plane while the posterior one hangs along the wall, and 130–280 mL/s flow back
 //!   through the crescent between them at 140 mmHg (−22 mL by 0.41 s; at 96^3 350 mL/s, −27 mL
 //!   by 0.36 s: a finer grid does not close it). Closing the commissural slits does not change
-//!   it; a longer anterior and shorter posterior leaflet make it worse.
+//!   it; a longer anterior and shorter posterior leaflet make it worse. A funnel narrowed to a
+//!   1.43 cm orifice (5.7 h) leaks 7.9 mL and stops leaking by 0.38 s, the same kernel-wide
+//!   plug as the aortic cusps', at the cost of a smaller kick (4.3 mL). With it the ventricle
+//!   ejects 17 mL by 0.45 s from ~117 mL: an ejection fraction near 0.15, against 0.45–0.70.
 //!
 //! What remains: valves whose closed state the flow can reach at a resolution where the
 //! closed slit is not a kernel-wide plug. Candidates: cusps with radial fibers that keep the
