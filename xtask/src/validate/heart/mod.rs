@@ -108,8 +108,9 @@
 //!   by 0.36 s: a finer grid does not close it). Closing the commissural slits does not change
 //!   it; a longer anterior and shorter posterior leaflet make it worse. A funnel narrowed to a
 //!   1.43 cm orifice (5.7 h) leaks 7.9 mL and stops leaking by 0.38 s, the same kernel-wide
-//!   plug as the aortic cusps', at the cost of a smaller kick (4.3 mL). With it the ventricle
-//!   ejects 17 mL by 0.45 s from ~117 mL: an ejection fraction near 0.15, against 0.45–0.70.
+//!   plug as the aortic cusps', at the cost of a smaller kick (4.3 mL). With it the cavity goes
+//!   from 120.4 mL (0.135 s) to 93.8 mL (0.427 s): an ejection fraction of 0.22, against the
+//!   goal's 0.45–0.70.
 //!
 //! What remains: valves whose closed state the flow can reach at a resolution where the
 //! closed slit is not a kernel-wide plug. Candidates: cusps with radial fibers that keep the
