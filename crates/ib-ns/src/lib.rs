@@ -85,6 +85,8 @@ pub use error::FluidError;
 pub use ib_grid::AdvectionForm;
 pub use mg_solver::{DEFAULT_TOLERANCE, MultigridSolver};
 pub use params::{Advection, FluidParams};
+#[doc(hidden)]
+pub use periodic::phase_profile;
 pub use periodic::{PeriodicFftSolver, SOURCE_BALANCE_TOLERANCE};
 pub use solver::FluidSolver;
 pub use state::{FluidState, Forcing, StepInfo};

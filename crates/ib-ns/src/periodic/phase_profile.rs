@@ -1,0 +1,81 @@
+//! A profile of one periodic FFT step's phases (not a check: it prints times). It needs the
+//! solver's internals, hence a child module of [`super`] rather than a bench.
+
+use super::*;
+use crate::Advection;
+use ib_grid::ops::AdvectionForm;
+use std::time::Instant;
+
+/// Times the phases of one periodic FFT step on an `n^D` grid (skew-symmetric advection, an
+/// Eulerian force, Adams–Bashforth history), 10 repetitions, and prints the mean of each in
+/// ms to stderr: the source of the profile table in docs/BENCHMARKS.md. Run it with
+/// `cargo run --release -p ib-ns --example phase_profile` under `RAYON_NUM_THREADS=1|2` and,
+/// on a shared machine, `chrt -f 1`.
+pub fn profile<const D: usize>(n: usize) {
+    let g = Grid::<D>::periodic([n; D], 0.01, [0.0; D]).expect("n >= 1 cells per axis");
+    let params = FluidParams {
+        rho: 1.0,
+        mu: 0.01,
+        advection: Advection::SkewSymmetric,
+        drag: 0.0,
+    };
+    let u = FaceVector::from_fn(&g, |x| {
+        std::array::from_fn(|d| (x[(d + 1) % D] * 3.0).sin())
+    });
+    let f = FaceVector::from_fn(&g, |x| std::array::from_fn(|d| (x[d] * 2.0).cos()));
+    let (mut adv, mut out) = (FaceVector::zeros(&g), FaceVector::zeros(&g));
+    let mut p = CellField::zeros(&g);
+    let mut sp = Spectral::new(&g);
+    let forcing = Forcing {
+        force: Some(&f),
+        ..Forcing::none()
+    };
+    const NAMES: [&str; 7] = [
+        "advection",
+        "rhs rows + row FFTs + strided FFTs + solve",
+        "strided FFTs (forward, again)",
+        "solve (again)",
+        "inverse u",
+        "inverse p",
+        "checks",
+    ];
+    let reps = 10;
+    let mut t = [0.0f64; 7];
+    for _ in 0..reps {
+        let mut stamps = [Instant::now(); 8];
+        advection(&g, &u, AdvectionForm::SkewSymmetric, &mut adv);
+        stamps[1] = Instant::now();
+        let terms = [Some((1.5, &adv)), Some((-0.5, &adv))];
+        sp.forward_rhs(&g, &params, &u, terms, &forcing, 0.01);
+        stamps[2] = Instant::now();
+        for d in 0..D {
+            sp.fft.forward_axes(&mut sp.spec_u[d]);
+        }
+        stamps[3] = Instant::now();
+        let c = Coefficients {
+            with_source: false,
+            a0: 1.0,
+            b: 0.1,
+            scale: 1.0,
+        };
+        sp.symbols.solve(&mut sp.spec_u, &mut sp.spec_p, c);
+        stamps[4] = Instant::now();
+        for d in 0..D {
+            sp.fft
+                .inverse(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice());
+        }
+        stamps[5] = Instant::now();
+        sp.fft.inverse(&mut sp.spec_p, p.as_mut_slice());
+        stamps[6] = Instant::now();
+        std::hint::black_box(max_abs_finite(&out));
+        std::hint::black_box(sp.max_div(&g, &out, None));
+        stamps[7] = Instant::now();
+        for i in 0..7 {
+            t[i] += (stamps[i + 1] - stamps[i]).as_secs_f64() * 1e3 / reps as f64;
+        }
+    }
+    eprintln!("{n}^{D}, {} threads:", rayon::current_num_threads());
+    for (name, t) in NAMES.iter().zip(t) {
+        eprintln!("  {name:<44} {t:8.2} ms");
+    }
+}
