@@ -6,7 +6,7 @@ mod heart_util;
 
 use heart_util::*;
 use ib_structure::builders::heart::{
-    LeftHeartParams, PartId, cavity_volume, cavity_volume_gradient, left_heart,
+    LeftHeart, LeftHeartParams, PartId, cavity_volume, cavity_volume_gradient, left_heart,
     truncated_spheroid_volume,
 };
 use ib_structure::{Topology, builders, closed_surface_volume};
@@ -460,25 +460,52 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
         (r_min - 0.6 * r_a).abs() < 0.02 * r_a,
         "orifice radius {r_min}"
     );
-    // Each free edge is long enough to reach the centre and back: the boundary edges of a
-    // cusp off the wall (the ring and the commissure lines lie on it, at r_a).
-    for sheet in &h.aortic_valve.sheets {
-        let mut count = std::collections::HashMap::new();
-        for t in &sheet.triangles {
-            for i in 0..3 {
-                let (a, b) = (t[i], t[(i + 1) % 3]);
-                *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
-            }
-        }
-        let length: f64 = count
-            .iter()
-            .filter(|(e, n)| **n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
-            .map(|(e, _)| dist(x[e[0]], x[e[1]]))
-            .sum();
-        assert!(length >= 2.0 * r_a, "{}: free edge {length}", sheet.name);
+    // Each free edge is long enough to reach the centre and back.
+    for length in open_free_edges(&h) {
+        assert!(length >= 2.0 * r_a, "free edge {length}");
+    }
+    // With slack, the free edges are that much longer (the chords of the built curve).
+    let mut slack = p;
+    (
+        slack.aortic_valve.free_edge_slack,
+        slack.aortic_valve.cusp_height,
+    ) = (0.3, 2.2);
+    for length in open_free_edges(&left_heart(&slack).unwrap()) {
+        let target = 2.0 * 1.3 * r_a;
+        assert!(
+            (length / target - 1.0).abs() < 0.02,
+            "free edge {length}, target {target}"
+        );
     }
     // Cusps taller than the aorta are refused, naming the field.
     p.aorta.length = 0.8;
     let err = left_heart(&p).unwrap_err().to_string();
     assert!(err.contains("aortic_valve.cusp_height"), "{err}");
+}
+
+/// The free-edge length of each aortic cusp built open: its boundary edges off the wall (the
+/// ring and the commissure lines lie on it, at the ring radius).
+fn open_free_edges(h: &LeftHeart) -> Vec<f64> {
+    let ring = &h.landmarks.aortic_ring;
+    let (r_a, c) = (ring.radius, ring.center);
+    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
+    let x = h.aortic_valve.structure.points();
+    h.aortic_valve
+        .sheets
+        .iter()
+        .map(|sheet| {
+            let mut count = std::collections::HashMap::new();
+            for t in &sheet.triangles {
+                for i in 0..3 {
+                    let (a, b) = (t[i], t[(i + 1) % 3]);
+                    *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
+                }
+            }
+            count
+                .iter()
+                .filter(|(e, n)| **n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
+                .map(|(e, _)| dist(x[e[0]], x[e[1]]))
+                .sum()
+        })
+        .collect()
 }

@@ -41,7 +41,7 @@
 //!
 //! from the commissure line above `A` (on the wall, `r = r_a`) to the one above `B`: the free
 //! edge (`sigma = 1`) hangs between the posts, its middle `d` below them and `r_e` from the
-//! axis. The dip `d` makes the free edge `FREE_EDGE_SLACK` longer than `2 r_a`, the length
+//! axis. The dip `d` makes the free edge `free_edge_slack` longer than `2 r_a`, the length
 //! from post to centre and back that closing takes; and the cusp's middle, from the ring to
 //! the free edge, must be at least `r_a` long to reach the centre (else the build fails,
 //! naming `cusp_height`). So the cusps can fold in to close without stretching (the links are
@@ -55,9 +55,6 @@ use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, resample, zip, zip_gap};
 use super::vessels::TubeRows;
 use super::{HeartError, LeftHeartParams, PartId};
-
-/// How much longer than `2 r_a` the free edge of a cusp built open is.
-pub(crate) const FREE_EDGE_SLACK: f64 = 0.01;
 
 /// A valve point that is a copy of a point of the aorta's tube.
 #[derive(Debug, Clone, Copy)]
@@ -210,9 +207,9 @@ fn curve_length(f: impl Fn(f64) -> [f64; 3]) -> f64 {
         .sum()
 }
 
-/// The dip `d` of the open build's free edge that makes it `2 (1 + FREE_EDGE_SLACK) r_a`
-/// long (`0` if it is already longer undipped).
-fn free_edge_dip(r_a: f64, r_e: f64) -> f64 {
+/// The dip `d` of the open build's free edge that makes it `2 (1 + slack) r_a` long (`0` if
+/// it is already longer undipped).
+fn free_edge_dip(r_a: f64, r_e: f64, slack: f64) -> f64 {
     let length = |d: f64| {
         curve_length(|lam| {
             let (f, psi) = ((PI * lam).sin(), lam * 2.0 * PI / 3.0);
@@ -220,7 +217,7 @@ fn free_edge_dip(r_a: f64, r_e: f64) -> f64 {
             [r * psi.cos(), r * psi.sin(), -d * f]
         })
     };
-    let target = 2.0 * (1.0 + FREE_EDGE_SLACK) * r_a;
+    let target = 2.0 * (1.0 + slack) * r_a;
     // The length grows with d, past any target by d = 2 r_a.
     let (mut lo, mut hi) = (0.0, 2.0 * r_a);
     if length(lo) >= target {
@@ -263,7 +260,7 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
         });
     }
     let height = tube.dz * top as f64;
-    let dip = free_edge_dip(r_a, r_e);
+    let dip = free_edge_dip(r_a, r_e, av.free_edge_slack);
     let reach = (r_a - r_e).hypot(height - dip);
     if reach < r_a {
         return Err(HeartError::Geometry {

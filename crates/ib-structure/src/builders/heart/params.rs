@@ -200,6 +200,10 @@ pub struct AorticValveParams {
     /// `(0, 3]`; rounded to an even row of the aorta's tube. It must leave the cusps long
     /// enough to reach the centre (the build says so if not).
     pub cusp_height: f64,
+    /// How much longer than the `2 ring_radius` it takes to reach the centre and back the free
+    /// edge of a cusp built open is, as a fraction, in `[0, 1]`: the slack that lets the free
+    /// edges meet with some overlap instead of being pulled straight.
+    pub free_edge_slack: f64,
     /// Circumferential fiber membrane stiffness, dyn/cm.
     pub fiber_stiffness: f64,
     /// Radial membrane stiffness, dyn/cm.
@@ -371,6 +375,7 @@ impl Default for LeftHeartParams {
                 coaptation_gap: 1.0,
                 open_radius: 0.0,
                 cusp_height: 1.5,
+                free_edge_slack: 0.01,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
                 fiber_law: SpringLaw::Cable,

@@ -229,6 +229,12 @@ impl LeftHeartParams {
             av.cusp_height,
             "a number in (0, 3]",
         )?;
+        require(
+            (0.0..=1.0).contains(&av.free_edge_slack),
+            "aortic_valve.free_edge_slack",
+            av.free_edge_slack,
+            "a number in [0, 1]",
+        )?;
         positive("aortic_valve.fiber_stiffness", av.fiber_stiffness)?;
         positive("aortic_valve.cross_stiffness", av.cross_stiffness)?;
 
