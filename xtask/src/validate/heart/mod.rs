@@ -112,6 +112,40 @@
 //!   from 120.4 mL (0.135 s) to 93.8 mL (0.427 s): an ejection fraction of 0.22, against the
 //!   goal's 0.45–0.70.
 //!
+//! ## Free-edge slack and stiffer cusps (probes of 2026-12-20, later)
+//!
+//! `aortic_valve.free_edge_slack` (default 0.01) makes the free edges of cusps built open
+//! longer than the `2 r_a` that closing takes, so that they could meet with an overlap; longer
+//! edges dip deeper and need taller posts (`cusp_height` 2.2). Probes as above, all with the
+//! mitral funnel narrowed to `free_edge_fraction` 0.55 (the last 64^3 row of the table
+//! above, `aortic fwd` 17.1 mL by 0.45 s, is their baseline), `ib run` with one or two
+//! threads, `kick` here the forward mitral volume at 0.16 s:
+//!
+//! | aortic | kick | aortic 0–0.2 s | leak once shut | peak LV (aorta) | aortic fwd | mitral back |
+//! |---|---|---|---|---|---|---|
+//! | open 0.6, slack 0.3 | 4.0 mL | −4.3 mL | −6 mL/s at 70 mmHg | 159 (71) mmHg | 18.8 mL (to 0.435 s; peak 194 mL/s) | −8.6 mL |
+//! | open 0.75, slack 0.3 | 2.5 | −10.3 | −20 to −25 mL/s: not shut | stopped at 0.24 s | — | — |
+//! | open 0.45, slack 0.3 | 4.7 | −2.9 (to 0.16 s) | −3 mL/s | stopped at 0.18 s | — | — |
+//! | open 0.6, slack 0.3, fibers 1e7 and cross 5e6 dyn/cm (5x, 10x) | 4.0 | −5.6 | −14 mL/s | stopped at 0.2 s | — | — |
+//!
+//! What this says:
+//! - Slack does not let the cusps coapt. Rendered at 0.1 s (the valve's points), the free
+//!   edges of every probe have moved *outwards*: each hangs in a U between its posts in the
+//!   vertical plane through them, so seen from above the orifice is a triangle whose sides lie
+//!   `r_a cos 60 deg = 0.5 r_a` from the axis, wider than the three-lobed 0.45 r_a orifice
+//!   built. The bellies are pushed towards the ventricle, whatever the stiffness (the stiffer
+//!   cusps only leak more).
+//! - The likely cause: the pocket between each cusp and the aortic wall does not fill. Its
+//!   entrance, between the free edge and the wall, is at most `r_a - r_e` wide: 0.55 cm (2.2 h)
+//!   at open 0.45, 1 h at open 0.75, and fluid within a kernel width of the cusp moves with it.
+//!   Without fluid entering the pocket the cusp cannot swing in, and the load left is the
+//!   aorta-to-ventricle pressure difference on the valve as a whole, which pushes it down. A
+//!   trapped pocket also explains why the cusps do not open wider than built in systole (the
+//!   stenosis above).
+//! - Next for the aortic valve: sinuses (the aortic wall bulging behind each cusp, as the
+//!   sinuses of Valsalva do), so that the pockets have several h of room and an entrance the
+//!   grid resolves.
+//!
 //! What remains: valves whose closed state the flow can reach at a resolution where the
 //! closed slit is not a kernel-wide plug. Candidates: cusps with radial fibers that keep the
 //! bellies from sagging, so the backflow swings the free edges in instead of pulling them
