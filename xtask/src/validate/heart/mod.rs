@@ -128,6 +128,15 @@
 //! | open 0.45, slack 0.3 | 4.7 | −2.9 (to 0.16 s) | −3 mL/s | stopped at 0.18 s | — | — |
 //! | open 0.6, slack 0.3, fibers 1e7 and cross 5e6 dyn/cm (5x, 10x) | 4.0 | −5.6 | −14 mL/s | stopped at 0.2 s | — | — |
 //!
+//! The first row run through a whole beat (`end_time` 0.9 s, one thread; to 0.435 s it is
+//! the same run bit for bit), over 0–0.833 s: the cavity goes from 121.4 mL (0.139 s) to
+//! 93.1 mL (0.420 s), an ejection fraction of 0.23; the aortic valve passes 19.1 mL forward
+//! and 16.8 mL back (regurgitant fraction 0.88), the mitral valve 15.2 forward and 12.0 back
+//! (0.79); the cavity and the meters agree to 0.73 mL at worst (2.6% of the 28.3 mL stroke).
+//! Once the cusps have opened they do not seal again: 25–70 mL/s flow back through the
+//! aortic valve through the whole diastole, at 40–60 mmHg, so the ventricle refills mostly
+//! from the aorta (the first closing, from the built state, leaked 4–6 mL/s).
+//!
 //! What this says:
 //! - Slack does not let the cusps coapt. Rendered at 0.1 s (the valve's points), the free
 //!   edges of every probe have moved *outwards*: each hangs in a U between its posts in the
