@@ -461,8 +461,8 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
         "orifice radius {r_min}"
     );
     // Each free edge is long enough to reach the centre and back.
-    for length in open_free_edges(&h) {
-        assert!(length >= 2.0 * r_a, "free edge {length}");
+    for (k, length) in open_free_edges(&h).into_iter().enumerate() {
+        assert!(length >= 2.0 * r_a, "cusp {k}: free edge {length}");
     }
     // With slack, the free edges are that much longer (the chords of the built curve).
     let mut slack = p;

@@ -200,9 +200,9 @@ pub struct AorticValveParams {
     /// `(0, 3]`; rounded to an even row of the aorta's tube. It must leave the cusps long
     /// enough to reach the centre (the build says so if not).
     pub cusp_height: f64,
-    /// How much longer than the `2 ring_radius` it takes to reach the centre and back the free
-    /// edge of a cusp built open is, as a fraction, in `[0, 1]`: the slack that lets the free
-    /// edges meet with some overlap instead of being pulled straight.
+    /// How much longer the free edge of a cusp built open is than the `2 ring_radius` it needs
+    /// to reach the centre and back, as a fraction in `[0, 1]` (unused when the cusps are built
+    /// closed). More slack dips the free edge deeper, so it may need a larger `cusp_height`.
     pub free_edge_slack: f64,
     /// Circumferential fiber membrane stiffness, dyn/cm.
     pub fiber_stiffness: f64,
