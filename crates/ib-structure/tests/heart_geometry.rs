@@ -509,3 +509,93 @@ fn open_free_edges(h: &LeftHeart) -> Vec<f64> {
         })
         .collect()
 }
+
+#[test]
+fn aortic_sinuses_bulge_behind_the_cusps_and_keep_every_link_short() {
+    let mut p = LeftHeartParams::default();
+    let av = &mut p.aortic_valve;
+    (av.open_radius, av.free_edge_slack, av.cusp_height) = (0.6, 0.3, 2.2);
+    av.commissure_angle = 60.0;
+    p.aorta.sinus_bulge = 0.4;
+    let h = left_heart(&p).unwrap();
+    let s = p.spacing;
+    let ring = &h.landmarks.aortic_ring;
+    let (r_a, c) = (ring.radius, ring.center);
+    let height = 2.2 * r_a;
+    let ao = h.aorta.structure.points();
+    for sheet in &h.aorta.sheets {
+        for e in sheet.fibers.iter().chain(&sheet.cross) {
+            let l = dist(ao[e[0]], ao[e[1]]);
+            assert!(l <= 1.05 * s, "{}: link of {} s", sheet.name, l / s);
+        }
+    }
+    // The wall follows the sinus law below the junction and is straight above it; the
+    // widest section is 1.4 r_a out behind each cusp's middle.
+    let law = |q: [f64; 3]| {
+        let z = q[2] - c[2];
+        let t = (q[1] - c[1]).atan2(q[0] - c[0]);
+        let w = (1.5 * (t - 60f64.to_radians())).sin().powi(2);
+        let bulge = if z > 0.0 && z < height {
+            0.4 * (std::f64::consts::PI * z / height).sin() * w
+        } else {
+            0.0
+        };
+        r_a * (1.0 + bulge)
+    };
+    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
+    let mut widest = 0.0f64;
+    // (The cap's points lie at the top.)
+    for &q in ao {
+        if q[2] < c[2] + p.aorta.length - 1e-9 {
+            assert!((radial(q) - law(q)).abs() < 1e-9, "{q:?}: {}", radial(q));
+            widest = widest.max(radial(q));
+        }
+    }
+    assert!((widest / r_a - 1.4).abs() < 0.01, "widest {widest}");
+    // The posts stand at the junction, on the commissures at 60, 180 and 300 degrees.
+    let joint = h
+        .joints
+        .iter()
+        .find(|j| j.parts == [PartId::AorticValve, PartId::Aorta])
+        .unwrap();
+    let x = h.aortic_valve.structure.points();
+    let posts: Vec<[f64; 3]> = joint.pairs[ring.valve.len()..]
+        .iter()
+        .map(|&[i, j]| {
+            assert_eq!(x[i], ao[j]);
+            x[i]
+        })
+        .collect();
+    assert_eq!(posts.len(), 3);
+    for (k, q) in posts.iter().enumerate() {
+        let t = (q[1] - c[1])
+            .atan2(q[0] - c[0])
+            .to_degrees()
+            .rem_euclid(360.0);
+        assert!(
+            (t - (60.0 + 120.0 * k as f64)).abs() < 1e-6,
+            "post {k} at {t} deg"
+        );
+        assert!((q[2] - c[2] - height).abs() < 1e-9, "post {k} at {q:?}");
+    }
+    // The cusps stay inside the ring radius, the atrium clear of the aorta.
+    assert!(x.iter().all(|&q| radial(q) <= r_a + 1e-9));
+    let d_ao = min_dist(h.atrium.structure.points(), ao);
+    assert!(
+        d_ao > 0.5 * p.atrium.aorta_clearance,
+        "atrium to aorta {d_ao}"
+    );
+    // A cusp facing the mitral ring would push its sinus into it: refused, naming the field.
+    let mut facing = p;
+    facing.aortic_valve.commissure_angle = 0.0;
+    let err = left_heart(&facing).unwrap_err().to_string();
+    assert!(err.contains("aorta.sinus_bulge"), "{err}");
+    let mut wide = p;
+    wide.aorta.sinus_bulge = 1.5;
+    let err = left_heart(&wide).unwrap_err().to_string();
+    assert!(err.contains("aorta.sinus_bulge"), "{err}");
+    let mut turned = p;
+    turned.aortic_valve.commissure_angle = 200.0;
+    let err = left_heart(&turned).unwrap_err().to_string();
+    assert!(err.contains("aortic_valve.commissure_angle"), "{err}");
+}

@@ -46,14 +46,15 @@
 //! the free edge, must be at least `r_a` long to reach the centre (else the build fails,
 //! naming `cusp_height`). So the cusps can fold in to close without stretching (the links are
 //! cables). Neighbouring cusps share the commissure lines, whose top points (the commissure
-//! posts) are copies of the aorta's tube points there ([`AorticBuild::posts`]).
+//! posts) are copies of the aorta's tube points there ([`AorticBuild::posts`]). With sinuses
+//! (`aorta.sinus_bulge > 0`) the posts stand at the sinotubular junction, `cusp_height` ring
+//! radii up exactly, and the pocket behind each cusp reaches out into its sinus.
 
 use std::f64::consts::PI;
 
 use super::layout::{Layout, RingGeom};
 use super::mesh::{Kind, PartBuilder, SheetBuilder, Stiffness};
 use super::rows::{ZIP_GAP, ZIP_ROW, resample, zip, zip_gap};
-use super::vessels::TubeRows;
 use super::{HeartError, LeftHeartParams, PartId};
 
 /// A valve point that is a copy of a point of the aorta's tube.
@@ -238,14 +239,18 @@ fn free_edge_dip(r_a: f64, r_e: f64, slack: f64) -> f64 {
 fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
     let av = &p.aortic_valve;
     let g = &lay.aortic;
-    let s = lay.s;
     let mut pb = PartBuilder::new(PartId::AorticValve);
     let ring = pb.extend(g.points());
     let r_a = g.radius;
     let r_e = av.open_radius * r_a;
-    let tube = TubeRows::new(g, p.aorta.length, s);
-    // The posts sit on an even row of the tube (its points there lie on the ring's angles).
-    let top = ((0.5 * av.cusp_height * r_a / tube.dz).round() as usize).max(1) * 2;
+    let tube = &lay.aorta;
+    // The posts sit on an even straight row of the tube (its points there lie on the ring's
+    // angles): at the sinotubular junction if there are sinuses.
+    let top = if tube.first_straight() > 0 {
+        tube.first_straight()
+    } else {
+        ((0.5 * av.cusp_height * r_a / tube.dz).round() as usize).max(1) * 2
+    };
     if top >= tube.count {
         return Err(HeartError::Geometry {
             field: "aortic_valve.cusp_height".into(),
@@ -259,7 +264,7 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
             ),
         });
     }
-    let height = tube.dz * top as f64;
+    let height = tube.z(top);
     let dip = free_edge_dip(r_a, r_e, av.free_edge_slack);
     let reach = (r_a - r_e).hypot(height - dip);
     if reach < r_a {

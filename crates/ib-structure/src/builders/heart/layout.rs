@@ -9,6 +9,7 @@
 use std::f64::consts::PI;
 
 use super::params::{HeartError, LeftHeartParams, layer_helix};
+use super::vessels::{Sinus, TubeRows};
 
 /// The smallest number of points (>= 3) on a circle of radius `r` with chords `<= target`.
 pub(crate) fn count_for(r: f64, target: f64) -> usize {
@@ -141,6 +142,8 @@ pub(crate) struct Layout {
     pub base_radius: f64,
     pub mitral: RingGeom,
     pub aortic: RingGeom,
+    /// The aorta's rows (with the sinuses, if any).
+    pub aorta: TubeRows,
     pub atrium: AtriumShape,
     pub veins: Vec<RingGeom>,
     /// Ring index of the second mitral commissure (the first is index 0).
@@ -199,10 +202,50 @@ impl Layout {
             ));
         }
 
+        let count_a = 3 * count_for(r_a, s).div_ceil(3);
+        let aortic = RingGeom {
+            center: [x_a, 0.0, 0.0],
+            radius: r_a,
+            count: count_a,
+            phase: p.aortic_valve.commissure_angle.to_radians(),
+        };
+        let sinus = (p.aorta.sinus_bulge > 0.0).then_some(Sinus {
+            bulge: p.aorta.sinus_bulge,
+            height: p.aortic_valve.cusp_height * r_a,
+        });
+        // The aorta's wall reaches `r_a` towards the mitral side (`-x`), further with sinuses.
+        let reach = sinus.map_or(r_a, |sn| sn.reach(&aortic, [-1.0, 0.0]));
+        if let Some(sn) = sinus
+            && sn.height + 2.0 * s > p.aorta.length
+        {
+            return Err(geometry(
+                "aortic_valve.cusp_height",
+                p.aortic_valve.cusp_height,
+                format!(
+                    "with sinuses the cusp height is the sinuses' ({} cm), which must end two \
+                     spacings below the aorta's cap ({} cm up)",
+                    sn.height, p.aorta.length
+                ),
+            ));
+        }
+        let clear = (x_a - reach) - (x_m + r_m);
+        if clear < s {
+            return Err(geometry(
+                "aorta.sinus_bulge",
+                p.aorta.sinus_bulge,
+                format!(
+                    "the sinuses reach {reach} cm from the aortic ring's centre towards the mitral \
+                     ring, leaving {clear} cm (less than a spacing) to it; bulge less, or turn \
+                     aortic_valve.commissure_angle (at 60 a commissure faces the mitral ring)"
+                ),
+            ));
+        }
+        let aorta = TubeRows::new(&aortic, p.aorta.length, s, sinus);
+
         // Atrium: the body's right side keeps `aorta_clearance` from the aorta.
         let at = &p.atrium;
         let r_s = at.radius;
-        let x_s = (x_a - r_a) - at.aorta_clearance - at.wall_thickness - r_s;
+        let x_s = (x_a - reach) - at.aorta_clearance - at.wall_thickness - r_s;
         let z_s = at.neck_height + (r_s * r_s - at.neck_top_radius.powi(2)).sqrt();
         let z_top = z_s + (r_s * r_s - at.roof_radius.powi(2)).sqrt();
         let atrium = AtriumShape {
@@ -248,14 +291,6 @@ impl Layout {
             phase: -0.5 * span,
         };
         let commissure = ((span / (2.0 * PI)) * count_m as f64).round() as usize;
-        let count_a = 3 * count_for(r_a, s).div_ceil(3);
-        let aortic = RingGeom {
-            center: [x_a, 0.0, 0.0],
-            radius: r_a,
-            count: count_a,
-            phase: 0.0,
-        };
-
         // Pulmonary veins on the roof.
         let pv = &p.pulmonary_veins;
         let margin = (0.5 * s).max(0.15);
@@ -318,6 +353,7 @@ impl Layout {
             base_radius,
             mitral,
             aortic,
+            aorta,
             atrium,
             veins,
             commissure,

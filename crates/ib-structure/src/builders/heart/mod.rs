@@ -59,8 +59,11 @@
 //!   aorta, their free edges hanging between three commissure posts on the aortic wall
 //!   (`cusp_height` ring radii up) around a central orifice of `open_radius` ring radii, with
 //!   a pocket behind each cusp that the backflow fills to close it (see `aortic`).
+//!   `commissure_angle` turns the cusps about the ring's axis.
 //! - **Aorta and pulmonary veins.** Vertical tubes (the aorta of the aortic ring's radius,
 //!   `count` veins on the roof) with flat caps: blind ends where the sink and the sources go.
+//!   With `aorta.sinus_bulge > 0` the aorta's wall bulges out behind each cusp up to the
+//!   cusps' height, as the sinuses of Valsalva (see `vessels::Sinus`).
 //!   The caps are held at their initial positions by [`Tethers`] (`anchor_stiffness`, the
 //!   great vessels fixed to the body): without them nothing holds the heart in place, and the
 //!   momentum the sources and jets give the blood carries it away.
@@ -256,15 +259,7 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         fiber: p.aorta.fiber_stiffness,
         cross: p.aorta.cross_stiffness,
     };
-    let aorta = vessels::capped_tube(
-        &mut ao,
-        &ao_ring,
-        &lay.aortic,
-        p.aorta.length,
-        s,
-        st,
-        "aorta",
-    );
+    let aorta = vessels::capped_tube(&mut ao, &ao_ring, &lay.aortic, &lay.aorta, s, st, "aorta");
     ao.anchor(&aorta.cap, p.aorta.anchor_stiffness);
     let mut sink = aorta.inside;
 
@@ -278,7 +273,8 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
     let mut sources = Vec::new();
     for (i, g) in lay.veins.iter().enumerate() {
         let ring = pv.extend(g.points());
-        let vein = vessels::capped_tube(&mut pv, &ring, g, pvp.length, s, st, &format!("vein {i}"));
+        let rows = vessels::TubeRows::new(g, pvp.length, s, None);
+        let vein = vessels::capped_tube(&mut pv, &ring, g, &rows, s, st, &format!("vein {i}"));
         pv.anchor(&vein.cap, pvp.anchor_stiffness);
         sources.push(vein.inside);
         vein_rings.push(ring);

@@ -197,9 +197,17 @@ pub struct AorticValveParams {
     /// builder's `aortic` module).
     pub open_radius: f64,
     /// Height of the commissure posts of cusps built open, as a fraction of the ring radius, in
-    /// `(0, 3]`; rounded to an even row of the aorta's tube. It must leave the cusps long
-    /// enough to reach the centre (the build says so if not).
+    /// `(0, 3]`; rounded to an even row of the aorta's tube (without sinuses). It must leave
+    /// the cusps long enough to reach the centre (the build says so if not). With sinuses
+    /// (`aorta.sinus_bulge > 0`) it is also their height, exactly: the posts stand at the
+    /// sinotubular junction.
     pub cusp_height: f64,
+    /// Angle of the first commissure about the ring's centre, degrees in `[-180, 180]`, from
+    /// `+x` (towards the ventricle's side away from the mitral ring) counterclockwise seen
+    /// from above; the others follow at 120 and 240. At 0 a cusp faces the mitral ring; at 60
+    /// a commissure does, as in the heart (where the aortic-mitral curtain joins the
+    /// anterior mitral leaflet to the wall between the left and non-coronary cusps).
+    pub commissure_angle: f64,
     /// How much longer the free edge of a cusp built open is than the `2 ring_radius` it needs
     /// to reach the centre and back, as a fraction in `[0, 1]` (unused when the cusps are built
     /// closed). More slack dips the free edge deeper, so it may need a larger `cusp_height`.
@@ -227,6 +235,11 @@ pub struct AortaParams {
     /// Total stiffness of the tethers holding the cap's points at their initial positions
     /// (the great vessel fixed to the body), dyn/cm, >= 0 (0: a free cap).
     pub anchor_stiffness: f64,
+    /// The sinuses of Valsalva: how far the wall bulges out behind the middle of each cusp,
+    /// halfway up to the posts' height (`aortic_valve.cusp_height`), as a fraction of the
+    /// ring radius in `[0, 1]` (0: a straight tube; the sinuses of the adult aortic root
+    /// are about 1.4 times the annulus wide, a bulge of 0.4).
+    pub sinus_bulge: f64,
 }
 
 /// The pulmonary veins: vertical capped tubes on the atrial roof.
@@ -375,6 +388,7 @@ impl Default for LeftHeartParams {
                 coaptation_gap: 1.0,
                 open_radius: 0.0,
                 cusp_height: 1.5,
+                commissure_angle: 0.0,
                 free_edge_slack: 0.01,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
@@ -385,6 +399,7 @@ impl Default for LeftHeartParams {
                 fiber_stiffness: 1.0e6,
                 cross_stiffness: 5.0e5,
                 anchor_stiffness: 2.0e6,
+                sinus_bulge: 0.0,
             },
             pulmonary_veins: PulmonaryVeinParams {
                 count: 4,

@@ -235,6 +235,12 @@ impl LeftHeartParams {
             av.free_edge_slack,
             "a number in [0, 1]",
         )?;
+        within(
+            "aortic_valve.commissure_angle",
+            av.commissure_angle,
+            -180.0,
+            180.0,
+        )?;
         positive("aortic_valve.fiber_stiffness", av.fiber_stiffness)?;
         positive("aortic_valve.cross_stiffness", av.cross_stiffness)?;
 
@@ -242,6 +248,7 @@ impl LeftHeartParams {
         positive("aorta.fiber_stiffness", self.aorta.fiber_stiffness)?;
         positive("aorta.cross_stiffness", self.aorta.cross_stiffness)?;
         non_negative("aorta.anchor_stiffness", self.aorta.anchor_stiffness)?;
+        within("aorta.sinus_bulge", self.aorta.sinus_bulge, 0.0, 1.0)?;
 
         let pv = &self.pulmonary_veins;
         require(
