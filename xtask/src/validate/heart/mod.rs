@@ -153,10 +153,68 @@
 //!   stenosis above).
 //! - Next for the aortic valve: sinuses (the aortic wall bulging behind each cusp, as the
 //!   sinuses of Valsalva do), so that the pockets have several h of room and an entrance the
-//!   grid resolves.
+//!   grid resolves (tried next).
+//!
+//! ## Sinuses of Valsalva (probes of 2026-12-20, session 14)
+//!
+//! `aorta.sinus_bulge` makes the aorta's wall bulge out behind each cusp, up to the posts'
+//! height (`cusp_height`), by that fraction of the ring radius at the cusp's middle halfway
+//! up (see the builder's `vessels::Sinus`); `aortic_valve.commissure_angle: 60` turns the
+//! cusps so that a commissure, not a sinus, faces the mitral ring (at 0 the sinus would reach
+//! into it, and the build refuses). Probes as the first row of the last table (open 0.6,
+//! slack 0.3, `cusp_height` 2.2, narrowed mitral funnel, the muscle overrides), `ib run` on one
+//! thread each, two at a time; the volumes integrate `q_aortic` by sign:
+//!
+//! | aortic | aortic 0–0.2 s | leak 0.1–0.16 s | peak flow (LV, aorta) | mean gradient at > 100 mL/s | net out 0.2 s to its peak | leak 0.56–0.7 s | to 0.7 s: fwd / back (RF), EF |
+//! |---|---|---|---|---|---|---|---|
+//! | last table's row 1 (commissure 0, no sinus) | −4.3 mL | −6 mL/s | 194 mL/s (159, 71 mmHg) | 75 mmHg | 18.8 mL | −27 mL/s | 19.1 / 14.8 (0.78), 0.23 |
+//! | commissure 60, no sinus (to 0.54 s) | −4.2 | −5 | 187 (158, 71) | 74 | 18.2 | — | — |
+//! | commissure 60, sinus 0.4 | −7.8 | −19 | 239 (159, 83) | 63 | 24.2 | −7 | 24.6 / 13.5 (0.55), 0.28 |
+//! | commissure 60, sinus 0.4, open 0.45 | −4.4 | −10 | 217 (158, 82) | 64 | 21.9 | −5 | 22.1 / 8.7 (0.39), 0.25 |
+//! | commissure 60, sinus 0.6 | −6.6 | −11 | 226 (158, 78) | 62 | 22.9 | −5 | 23.0 / 11.2 (0.48), 0.27 |
+//!
+//! The sinus-0.4 probe through a whole beat (`end_time` 0.9; to 0.7 s it is the same run bit
+//! for bit), over 0–0.833 s: the aortic valve passes 24.6 mL forward and 14.8 back
+//! (regurgitant fraction 0.60, against 0.88 without sinuses), 8.2 mL of it back before the
+//! ejection (0–0.25 s, the closing from the open build) and 6.6 mL after it (12.2 without);
+//! 7–9 mL/s leak back through the diastole at 48–54 mmHg (14–27 without). The mitral valve
+//! passes 17.0 forward and 13.2 back (0.78); the cavity goes from 123.8 mL (0.137 s) to 89.4
+//! mL (0.414 s), an ejection fraction of 0.28; the cavity and the meters agree to 0.43 mL at
+//! worst (1.2% of the 34.4 mL stroke).
+//!
+//! The open-0.45 probe through a whole beat the same way: aortic 22.1 mL forward, 9.4 back
+//! (0.43; 4.6 mL before the ejection, 4.8 after), 5–6 mL/s back through the diastole at
+//! 51–63 mmHg; mitral 16.3 forward, 11.5 back (0.71); ejection fraction 0.25 (121.6 to 90.9
+//! mL); bookkeeping within 0.35 mL (1.1% of the 30.7 mL stroke). This build is shipped as
+//! `cases/heart_left_sinus.ron` (`ib run` on it is this probe). The two 0.9 s runs took 29
+//! and 23 minutes on one thread (21–27 minutes per beat), each with another probe on the
+//! other core.
+//!
+//! What this says:
+//! - The pockets now fill: a slice through a cusp's middle at 0.1 s has the aortic pressure
+//!   (60+ mmHg) down inside the sinus to the ring, with the drop across the cusp, where
+//!   without sinuses it ran across the pocket's mouth. In systole the cusps open wider: the
+//!   peak flow rises by a quarter and the mean gradient falls from 74–75 to 63–64 mmHg (still
+//!   stenotic); after the ejection the valve leaks 7–9 mL/s through the diastole, against
+//!   14–27 without sinuses.
+//! - The free edges still do not coapt. Seen from above at 0.6 s they run in straight chords
+//!   between the posts, a triangular orifice as before; what holds the pressure is again the
+//!   kernel-wide plug of the cusps' spread forces, now with the load taken across the cusps.
+//! - The first closing, from the open build against the Windkessel's 80 mmHg, leaks more with
+//!   sinuses (19 mL/s against 5–6; perhaps because the bigger pockets take longer to fill,
+//!   which these probes do not show). The smaller orifice (open 0.45) halves that and keeps
+//!   most of the gain in systole: of the builds so far it has the lowest aortic regurgitant
+//!   fraction over a first beat, 0.43, half of it from that first closing.
+//! - The mitral valve is now the larger loss: 7.7 mL back in 0.2–0.44 s (sinus 0.4), a
+//!   regurgitant fraction of 0.78 over the beat.
+//! - The shipped case keeps the closed build: its quick form checks that the closed valve
+//!   holds the aorta in the first 0.2 s (> −1 mL), which no open build does (−4 to −8 mL).
 //!
 //! What remains: valves whose closed state the flow can reach at a resolution where the
-//! closed slit is not a kernel-wide plug. Candidates: cusps with radial fibers that keep the
+//! closed slit is not a kernel-wide plug. The sinuses help the aortic cusps but do not make
+//! them coapt; a first beat that does not start with the open cusps' closing (a run started
+//! at end-systole, or from a checkpoint of a previous beat) would show the regurgitation
+//! that remains. Candidates: cusps with radial fibers that keep the
 //! bellies from sagging, so the backflow swings the free edges in instead of pulling them
 //! taut; mitral leaflets whose closed shapes meet (the posterior one reaching the anterior's
 //! free edge); a grid locally refined at the valves. Then the three-beat run. A 64^3 beat
