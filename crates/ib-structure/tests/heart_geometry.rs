@@ -6,8 +6,8 @@ mod heart_util;
 
 use heart_util::*;
 use ib_structure::builders::heart::{
-    LeftHeart, LeftHeartParams, PartId, cavity_volume, cavity_volume_gradient, left_heart,
-    truncated_spheroid_volume,
+    HeartPart, LeftHeart, LeftHeartParams, PartId, cavity_volume, cavity_volume_gradient,
+    left_heart, truncated_spheroid_volume,
 };
 use ib_structure::{Topology, builders, closed_surface_volume};
 
@@ -433,11 +433,7 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
     let ring = &h.landmarks.aortic_ring;
     let (r_a, c) = (ring.radius, ring.center);
     let x = h.aortic_valve.structure.points();
-    for sheet in &h.aortic_valve.sheets {
-        for e in sheet.fibers.iter().chain(&sheet.cross) {
-            assert!(dist(x[e[0]], x[e[1]]) <= 1.05 * s, "{}", sheet.name);
-        }
-    }
+    assert_links_within(&h.aortic_valve, 1.05 * s);
     // The ring and the three commissure posts are copies of the aorta's points.
     let joint = h
         .joints
@@ -483,6 +479,17 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
     assert!(err.contains("aortic_valve.cusp_height"), "{err}");
 }
 
+/// Asserts every fiber and cross link of `part`'s sheets is at most `limit` long.
+fn assert_links_within(part: &HeartPart, limit: f64) {
+    let x = part.structure.points();
+    for sheet in &part.sheets {
+        for e in sheet.fibers.iter().chain(&sheet.cross) {
+            let l = dist(x[e[0]], x[e[1]]);
+            assert!(l <= limit, "{}: a link of {l} (limit {limit})", sheet.name);
+        }
+    }
+}
+
 /// The free-edge length of each aortic cusp built open: its boundary edges off the wall (the
 /// ring and the commissure lines lie on it, at the ring radius).
 fn open_free_edges(h: &LeftHeart) -> Vec<f64> {
@@ -523,12 +530,7 @@ fn aortic_sinuses_bulge_behind_the_cusps_and_keep_every_link_short() {
     let (r_a, c) = (ring.radius, ring.center);
     let height = 2.2 * r_a;
     let ao = h.aorta.structure.points();
-    for sheet in &h.aorta.sheets {
-        for e in sheet.fibers.iter().chain(&sheet.cross) {
-            let l = dist(ao[e[0]], ao[e[1]]);
-            assert!(l <= 1.05 * s, "{}: link of {} s", sheet.name, l / s);
-        }
-    }
+    assert_links_within(&h.aorta, 1.05 * s);
     // The wall follows the sinus law below the junction and is straight above it; the
     // widest section is 1.4 r_a out behind each cusp's middle.
     let law = |q: [f64; 3]| {
