@@ -45,7 +45,10 @@ impl<const D: usize> Spectral<D> {
         }
     }
 
-    /// Builds the right-hand side from `u` and transforms it (and the source) forward.
+    /// Builds the right-hand side from `u`, transforms it (and the source) forward and solves
+    /// every mode, in the fused pass that also starts the inverse transforms; the pressure is
+    /// solved for only when `pressure` (or with a source). [`inverse`](Self::inverse) follows.
+    #[allow(clippy::too_many_arguments)]
     fn forward_rhs(
         &mut self,
         grid: &Grid<D>,
@@ -54,6 +57,7 @@ impl<const D: usize> Spectral<D> {
         adv: [Option<AdvTerm<'_, D>>; 2],
         forcing: &Forcing<'_, D>,
         dt: f64,
+        pressure: bool,
     ) {
         // Crank–Nicolson on viscosity and drag: the implicit side is (a0 + drag/2 - b L) u, the
         // explicit side (a0 - drag/2 + b L) u^n.
@@ -92,14 +96,14 @@ impl<const D: usize> Spectral<D> {
                     }
                 }
             });
-            self.fft.forward_axes(&mut self.spec_u[d]);
+            self.fft.forward_lead(&mut self.spec_u[d]);
         }
         if let Some(s) = forcing.source {
             let s = s.as_slice();
             self.fft.forward_rows(&mut self.spec_p, |r, row| {
                 row.copy_from_slice(&s[r * nl..(r + 1) * nl])
             });
-            self.fft.forward_axes(&mut self.spec_p);
+            self.fft.forward_lead(&mut self.spec_p);
         }
         let c = Coefficients {
             with_source: forcing.source.is_some(),
@@ -107,7 +111,19 @@ impl<const D: usize> Spectral<D> {
             b,
             scale: self.scale,
         };
-        self.symbols.solve(&mut self.spec_u, &mut self.spec_p, c);
+        self.solve(c, pressure || forcing.source.is_some());
+    }
+
+    /// The fused pass of every velocity spectrum (and the pressure's, when `with_p`) with the
+    /// per-mode solve.
+    fn solve(&mut self, c: Coefficients, with_p: bool) {
+        let mut specs: Vec<&mut [Complex<f64>]> =
+            self.spec_u.iter_mut().map(|s| s.as_mut_slice()).collect();
+        if with_p {
+            specs.push(&mut self.spec_p);
+        }
+        let symbols = &self.symbols;
+        self.fft.fused(specs, |block| symbols.solve_lines(block, c));
     }
 
     /// `max |D u - s|` over the cells (`s = 0` without a source), through `self.div`.
@@ -131,14 +147,15 @@ impl<const D: usize> Spectral<D> {
         }
     }
 
-    /// Transforms the solved spectra back into `u` (and `p`).
+    /// Finishes the inverse transforms of the solved spectra into `u` (and `p`, which
+    /// [`forward_rhs`](Self::forward_rhs) must have solved for).
     fn inverse(&mut self, u: &mut FaceVector<D>, p: Option<&mut CellField<D>>) {
         for d in 0..D {
             self.fft
-                .inverse(&mut self.spec_u[d], u.component_mut(d).as_mut_slice());
+                .inverse_rest(&mut self.spec_u[d], u.component_mut(d).as_mut_slice());
         }
         if let Some(p) = p {
-            self.fft.inverse(&mut self.spec_p, p.as_mut_slice());
+            self.fft.inverse_rest(&mut self.spec_p, p.as_mut_slice());
         }
     }
 }
@@ -161,7 +178,10 @@ impl<const D: usize> Spectral<D> {
 ///    real space with the stencils of [`ib_grid::ops`], one component and one row at a time,
 ///    each row going straight into its real FFT while in cache; each component (and `s`, if
 ///    present) is transformed forward once.
-/// 2. The Helmholtz solve and the projection are done mode by mode in Fourier space. With
+/// 2. The Helmholtz solve and the projection are done mode by mode in Fourier space, inside
+///    the pass that does the last strided axis of the forward transforms and the first of
+///    the inverse ones (`D` velocity spectra and the pressure's gathered together, a block of
+///    lines at a time, see `spectral`). With
 ///    `w_d = exp(2 pi i k_d / n_d)`, the MAC operators have the exact symbols
 ///    `D_d = (w_d - 1)/h` (divergence), `G_d = (1 - conj(w_d))/h` (gradient) and
 ///    `-lambda = -sum_d 4 sin^2(pi k_d / n_d)/h^2` (Laplacian, at every location), so with
@@ -362,7 +382,7 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
                         // Midpoint predictor: u~ over dt/2 with N(u^n), then N(u~) in n_prev.
                         let sp = &mut self.spectral;
                         let terms = [Some((1.0, &self.adv)), None];
-                        sp.forward_rhs(g, params, &state.u, terms, forcing, 0.5 * dt);
+                        sp.forward_rhs(g, params, &state.u, terms, forcing, 0.5 * dt, false);
                         sp.inverse(&mut self.pred, None);
                         advection(g, &self.pred, form, &mut state.n_prev);
                         [None, Some((1.0, &state.n_prev))]
@@ -370,13 +390,10 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
                 }
             }
         };
+        let pressure = self.pressure;
         self.spectral
-            .forward_rhs(g, params, &state.u, adv_terms, forcing, dt);
-        let p = if self.pressure {
-            Some(&mut state.p)
-        } else {
-            None
-        };
+            .forward_rhs(g, params, &state.u, adv_terms, forcing, dt, pressure);
+        let p = if pressure { Some(&mut state.p) } else { None };
         self.spectral.inverse(&mut state.u, p);
         if form.is_some() {
             std::mem::swap(&mut self.adv, &mut state.n_prev);

@@ -6,6 +6,13 @@
 //! `[n_0, ..., n_{D-2}, m]`. Lines along a strided axis are gathered, a block of neighbouring
 //! lines at a time, into a contiguous buffer, transformed together and scattered back.
 //!
+//! The last strided axis of the forward transform and the first of the inverse are one pass
+//! ([`RealFftNd::fused`]): while a block of lines of every spectrum is gathered, it is
+//! transformed forward, changed mode by mode by the caller (the solver's per-mode solve),
+//! transformed back and only then scattered, so the spectra cross memory once there instead
+//! of three times. The inverse then runs the remaining strided axes in reverse order and the
+//! real rows ([`RealFftNd::inverse_rest`]).
+//!
 //! Every pass (the row passes and the strided ones) runs on the current rayon pool: the lines are
 //! dealt out to one task per thread (whole slabs when there are enough of them, otherwise
 //! ranges of columns), each with its own scratch, kept between calls. Every line is
@@ -49,6 +56,7 @@ struct Work {
 impl<const D: usize> RealFftNd<D> {
     /// Plans the transforms of real arrays of `shape`.
     pub(crate) fn new(shape: [usize; D]) -> Self {
+        assert!(D >= 2, "the spectral solver needs at least two axes");
         let nl = shape[D - 1];
         let mut half_shape = shape;
         half_shape[D - 1] = nl / 2 + 1;
@@ -65,7 +73,8 @@ impl<const D: usize> RealFftNd<D> {
             .chain([r2c.get_scratch_len(), c2r.get_scratch_len()])
             .max()
             .unwrap_or(0);
-        let lines_len = (0..D - 1).map(|d| LINES * shape[d]).max().unwrap_or(0);
+        // A fused pass gathers the lines of up to D + 1 spectra (the velocity and the pressure).
+        let lines_len = (D + 1) * (0..D - 1).map(|d| LINES * shape[d]).max().unwrap_or(0);
         Self {
             shape,
             half_shape,
@@ -113,7 +122,8 @@ impl<const D: usize> RealFftNd<D> {
     /// writes the row (of length [`row_len`](Self::row_len)) and its real FFT goes into row
     /// `r` of the half spectrum `output`. The rows are dealt out to one task per thread of the
     /// current pool in contiguous ranges; each row is filled and transformed by the same calls
-    /// whatever the split. [`forward_axes`](Self::forward_axes) must follow.
+    /// whatever the split. [`forward_lead`](Self::forward_lead) and [`fused`](Self::fused) must
+    /// follow.
     pub(crate) fn forward_rows(
         &mut self,
         output: &mut [Complex<f64>],
@@ -138,14 +148,51 @@ impl<const D: usize> RealFftNd<D> {
             });
     }
 
-    /// Second half of a forward transform: the complex FFTs along every axis but the last.
-    pub(crate) fn forward_axes(&mut self, output: &mut [Complex<f64>]) {
+    /// The complex FFTs along the axes `0..D-2` of a forward transform, after
+    /// [`forward_rows`](Self::forward_rows): all but the last strided axis, which
+    /// [`fused`](Self::fused) (or, in the tests, [`forward`](Self::forward)) transforms.
+    pub(crate) fn forward_lead(&mut self, output: &mut [Complex<f64>]) {
         assert_eq!(output.len(), self.half_len());
-        let hs = self.half_shape;
-        for d in 0..D - 1 {
+        for d in 0..D - 2 {
             let fft = self.fwd[d].clone();
-            strided_fft(&*fft, output, hs, d, self.work());
+            let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+                fft.process_with_scratch(b.lines, scratch)
+            };
+            strided(vec![output], self.half_shape, d, self.work(), pass);
         }
+    }
+
+    /// The last strided axis (`D - 2`) of the forward transforms of every spectrum of `specs`
+    /// (each after [`forward_rows`](Self::forward_rows) and
+    /// [`forward_lead`](Self::forward_lead)), fused with the first axis of their inverse
+    /// transforms: each block of neighbouring lines along that axis is gathered from every
+    /// spectrum, transformed forward, handed to `visit` (which changes the modes in place),
+    /// transformed back and scattered. The spectra then hold the complete forward transforms,
+    /// changed by `visit`, with the inverse along axis `D - 2` already done;
+    /// [`inverse_rest`](Self::inverse_rest) finishes each inverse.
+    ///
+    /// One pass over memory instead of three (the last forward pass, a per-mode pass and the
+    /// first inverse pass); `visit` sees each mode once, with every spectrum's value of it.
+    pub(crate) fn fused(
+        &mut self,
+        specs: Vec<&mut [Complex<f64>]>,
+        visit: impl Fn(LineBlock<'_>) + Sync,
+    ) {
+        assert!(specs.iter().all(|s| s.len() == self.half_len()));
+        let a = D - 2;
+        let (fwd, inv) = (self.fwd[a].clone(), self.inv[a].clone());
+        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+            fwd.process_with_scratch(b.lines, scratch);
+            visit(LineBlock {
+                slab: b.slab,
+                col0: b.col0,
+                width: b.width,
+                n: b.n,
+                lines: &mut *b.lines,
+            });
+            inv.process_with_scratch(b.lines, scratch);
+        };
+        strided(specs, self.half_shape, a, self.work(), pass);
     }
 
     /// Forward transform of `input` into `output`.
@@ -156,22 +203,42 @@ impl<const D: usize> RealFftNd<D> {
         self.forward_rows(output, |r, row| {
             row.copy_from_slice(&input[r * nl..(r + 1) * nl])
         });
-        self.forward_axes(output);
+        self.forward_lead(output);
+        let fft = self.fwd[D - 2].clone();
+        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+            fft.process_with_scratch(b.lines, scratch)
+        };
+        strided(vec![output], self.half_shape, D - 2, self.work(), pass);
     }
 
     /// Inverse transform of the half spectrum `input` (destroyed) into `output`, unnormalized.
+    #[cfg(test)]
+    pub(crate) fn inverse(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
+        let fft = self.inv[D - 2].clone();
+        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+            fft.process_with_scratch(b.lines, scratch)
+        };
+        strided(vec![&mut *input], self.half_shape, D - 2, self.work(), pass);
+        self.inverse_rest(input, output);
+    }
+
+    /// The rest of an inverse transform after [`fused`](Self::fused) (the axes `D-3` down to
+    /// 0, then the real rows), from the half spectrum `input` (destroyed) into `output`,
+    /// unnormalized.
     ///
     /// The imaginary parts of the modes that must be real for a real signal (the first and, for
     /// an even row length, last mode of every row) are set to zero before the last axis is
     /// transformed: they are round-off, and dropping them keeps the real part.
-    pub(crate) fn inverse(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
+    pub(crate) fn inverse_rest(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
         let (nl, m) = (self.shape[D - 1], self.half_shape[D - 1]);
         assert_eq!(output.len(), self.shape.iter().product::<usize>());
         assert_eq!(input.len(), self.half_len());
-        let hs = self.half_shape;
-        for d in 0..D - 1 {
+        for d in (0..D - 2).rev() {
             let fft = self.inv[d].clone();
-            strided_fft(&*fft, input, hs, d, self.work());
+            let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+                fft.process_with_scratch(b.lines, scratch)
+            };
+            strided(vec![&mut *input], self.half_shape, d, self.work(), pass);
         }
         let c2r = self.c2r.clone();
         let work = self.work();
@@ -194,73 +261,147 @@ impl<const D: usize> RealFftNd<D> {
     }
 }
 
+/// A block of neighbouring lines along one strided axis `a`, gathered from every spectrum of
+/// a pass into one contiguous buffer.
+pub(crate) struct LineBlock<'a> {
+    /// Linear index, over the axes `0..a`, of the slab the lines lie in.
+    pub slab: usize,
+    /// Index along the last axis of the first line.
+    pub col0: usize,
+    /// Number of lines (their last-axis indices are `col0..col0 + width`).
+    pub width: usize,
+    /// Points per line (the extent of axis `a`).
+    pub n: usize,
+    /// Spectrum `s`, line `t`, point `i` at `s * width * n + t * n + i`.
+    pub lines: &'a mut [Complex<f64>],
+}
+
 /// Product of the extents after axis `d`.
 fn inner<const D: usize>(shape: [usize; D], d: usize) -> usize {
     shape[d + 1..].iter().product()
 }
 
-/// Transforms every line along axis `d` of the C-ordered complex array `data` of `shape`,
-/// one task per [`Work`]: groups of whole slabs (the blocks of constant leading indices) when
-/// there are at least as many slabs as tasks, otherwise ranges of columns of each slab.
-fn strided_fft<const D: usize>(
-    fft: &dyn Fft<f64>,
-    data: &mut [Complex<f64>],
+/// The rows of one slab of one spectrum (one row per point of the lines, all of one width).
+type Rows<'a> = Vec<&'a mut [Complex<f64>]>;
+
+/// The same columns of one slab in every spectrum of a pass.
+struct Panel<'a> {
+    slab: usize,
+    col0: usize,
+    rows: Vec<Rows<'a>>,
+}
+
+/// Applies `pass` to every block of lines along axis `d` of the C-ordered complex arrays
+/// `data` (all of `shape`), one task per [`Work`]: groups of whole slabs (the blocks of
+/// constant leading indices) when there are at least as many slabs as tasks, otherwise
+/// ranges of columns of each slab. Each line is gathered, passed and scattered by the same
+/// code whatever the split.
+fn strided<const D: usize>(
+    data: Vec<&mut [Complex<f64>]>,
     shape: [usize; D],
     d: usize,
     work: &mut [Work],
+    pass: impl Fn(LineBlock<'_>, &mut [Complex<f64>]) + Sync,
 ) {
     let n = shape[d];
     let inner = inner(shape, d);
     let outer: usize = shape[..d].iter().product();
     let tasks = work.len();
+    let mut slabs: Vec<_> = data
+        .into_iter()
+        .map(|s| s.chunks_exact_mut(n * inner))
+        .collect();
+    let mut panels: Vec<Vec<Panel<'_>>> = (0..tasks).map(|_| Vec::new()).collect();
     if outer >= tasks {
         let per = outer.div_ceil(tasks);
-        data.par_chunks_mut(per * n * inner)
-            .zip(work.par_iter_mut())
-            .for_each(|(group, w)| {
-                for slab in group.chunks_exact_mut(n * inner) {
-                    let mut rows: Vec<&mut [Complex<f64>]> = slab.chunks_exact_mut(inner).collect();
-                    columns(fft, &mut rows, w);
-                }
+        for slab in 0..outer {
+            let rows = slabs
+                .iter_mut()
+                .map(|it| {
+                    let s = it.next().expect("one slab per leading index");
+                    s.chunks_exact_mut(inner).collect()
+                })
+                .collect();
+            panels[slab / per].push(Panel {
+                slab,
+                col0: 0,
+                rows,
             });
-        return;
-    }
-    let per = inner.div_ceil(tasks);
-    for slab in data.chunks_exact_mut(n * inner) {
+        }
+    } else {
         // Task `t` gets columns `t per .. (t + 1) per` of every row.
-        let mut pieces: Vec<Vec<&mut [Complex<f64>]>> =
-            (0..tasks).map(|_| Vec::with_capacity(n)).collect();
-        for row in slab.chunks_exact_mut(inner) {
-            for (t, piece) in row.chunks_mut(per).enumerate() {
-                pieces[t].push(piece);
+        let per = inner.div_ceil(tasks);
+        for slab in 0..outer {
+            let mut mine: Vec<Panel<'_>> = (0..tasks)
+                .map(|t| Panel {
+                    slab,
+                    col0: t * per,
+                    rows: Vec::new(),
+                })
+                .collect();
+            for it in slabs.iter_mut() {
+                let s = it.next().expect("one slab per leading index");
+                for p in mine.iter_mut() {
+                    p.rows.push(Vec::with_capacity(n));
+                }
+                for row in s.chunks_exact_mut(inner) {
+                    for (t, piece) in row.chunks_mut(per).enumerate() {
+                        mine[t].rows.last_mut().expect("pushed above").push(piece);
+                    }
+                }
+            }
+            for (t, p) in mine.into_iter().enumerate() {
+                if p.rows.iter().all(|r| !r.is_empty()) {
+                    panels[t].push(p);
+                }
             }
         }
-        pieces
-            .par_iter_mut()
-            .zip(work.par_iter_mut())
-            .filter(|(rows, _)| !rows.is_empty())
-            .for_each(|(rows, w)| columns(fft, rows, w));
     }
+    panels
+        .par_iter_mut()
+        .zip(work.par_iter_mut())
+        .for_each(|(panels, w)| {
+            for p in panels.iter_mut() {
+                columns(p, w, &pass);
+            }
+        });
 }
 
-/// Transforms the columns of `rows` (the `n` points of each line, one per row, all rows of
-/// one width), `LINES` neighbouring columns at a time.
-fn columns(fft: &dyn Fft<f64>, rows: &mut [&mut [Complex<f64>]], w: &mut Work) {
-    let n = rows.len();
-    let width = rows[0].len();
+/// Applies `pass` to the columns of `panel`, `LINES` neighbouring columns at a time,
+/// gathered from every spectrum.
+fn columns(
+    panel: &mut Panel<'_>,
+    w: &mut Work,
+    pass: &(impl Fn(LineBlock<'_>, &mut [Complex<f64>]) + Sync),
+) {
+    let n = panel.rows[0].len();
+    let width = panel.rows[0][0].len();
     let mut j0 = 0;
     while j0 < width {
         let bw = LINES.min(width - j0);
-        let buf = &mut w.lines[..bw * n];
-        for (i, row) in rows.iter().enumerate() {
-            for (t, v) in row[j0..j0 + bw].iter().enumerate() {
-                buf[t * n + i] = *v;
+        let len = bw * n;
+        let buf = &mut w.lines[..panel.rows.len() * len];
+        for (rows, buf) in panel.rows.iter().zip(buf.chunks_exact_mut(len)) {
+            for (i, row) in rows.iter().enumerate() {
+                for (t, v) in row[j0..j0 + bw].iter().enumerate() {
+                    buf[t * n + i] = *v;
+                }
             }
         }
-        fft.process_with_scratch(buf, &mut w.scratch);
-        for (i, row) in rows.iter_mut().enumerate() {
-            for (t, v) in row[j0..j0 + bw].iter_mut().enumerate() {
-                *v = buf[t * n + i];
+        let block = LineBlock {
+            slab: panel.slab,
+            col0: panel.col0 + j0,
+            width: bw,
+            n,
+            lines: buf,
+        };
+        pass(block, &mut w.scratch);
+        let buf = &w.lines[..panel.rows.len() * len];
+        for (rows, buf) in panel.rows.iter_mut().zip(buf.chunks_exact(len)) {
+            for (i, row) in rows.iter_mut().enumerate() {
+                for (t, v) in row[j0..j0 + bw].iter_mut().enumerate() {
+                    *v = buf[t * n + i];
+                }
             }
         }
         j0 += bw;

@@ -21,15 +21,12 @@
 //! The `k = 0` mode keeps `u = r / (rho/dt)`: the mean velocity is never projected, it changes
 //! only by the mean force, and the pressure has zero mean.
 
-use rayon::prelude::*;
+use crate::spectral::LineBlock;
 use rustfft::num_complex::Complex;
 use std::f64::consts::PI;
 
-/// Modes per block of the parallel solve (about 256 KiB of each spectrum).
-const BLOCK_MODES: usize = 1 << 14;
-
-/// A block of rows of the solve: its first row and its part of each spectrum.
-type Block<'a, const D: usize> = (usize, [&'a mut [Complex<f64>]; D], &'a mut [Complex<f64>]);
+/// Modes whose real factors [`Symbols::solve_lines`] computes together.
+const CHUNK: usize = 64;
 
 /// Per-axis symbol tables over the half-spectrum index range of each axis.
 pub(crate) struct Symbols<const D: usize> {
@@ -39,7 +36,7 @@ pub(crate) struct Symbols<const D: usize> {
     grad: [Vec<Complex<f64>>; D],
 }
 
-/// The coefficients of the per-mode solve ([`Symbols::solve`]).
+/// The coefficients of the per-mode solve ([`Symbols::solve_lines`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Coefficients {
     /// Whether `p` holds a source `s` on entry.
@@ -88,117 +85,105 @@ impl<const D: usize> Symbols<D> {
         }
     }
 
-    /// Solves every mode in place: `u[d]` holds `r_d` on entry and `u_d` on exit; `p` holds `s`
-    /// on entry when `c.with_source` (anything otherwise) and `p` on exit.
-    pub(crate) fn solve(
-        &self,
-        u: &mut [Vec<Complex<f64>>; D],
-        p: &mut [Complex<f64>],
-        c: Coefficients,
-    ) {
-        let hs = self.half_shape;
-        let m = hs[D - 1];
-        let rows: usize = hs[..D - 1].iter().product();
-        // Blocks of whole rows, solved on the current rayon pool in any order: every mode is
-        // solved by the same arithmetic whatever the split, so the result does not depend on
-        // the number of threads.
-        let block = BLOCK_MODES.div_ceil(m).max(1);
-        let blocks = rows.div_ceil(block);
-        let mut us = u.each_mut().map(|v| v.chunks_mut(block * m));
-        let mut ps = p.chunks_mut(block * m);
-        let items = (0..blocks).map(move |k| {
-            let ub = us
-                .each_mut()
-                .map(|it| it.next().expect("one chunk per block"));
-            (k * block, ub, ps.next().expect("one chunk per block"))
-        });
-        let solve = |(r0, ub, pb): Block<'_, D>| self.solve_rows(r0, ub, pb, c);
-        if blocks > 1 {
-            items.par_bridge().for_each(solve);
-        } else {
-            items.for_each(solve);
-        }
-    }
-
-    /// [`solve`](Self::solve) for the rows `r0 ..` of the half spectrum that `u` and `p` hold.
-    fn solve_rows(
-        &self,
-        r0: usize,
-        mut u: [&mut [Complex<f64>]; D],
-        p: &mut [Complex<f64>],
-        c: Coefficients,
-    ) {
+    /// Solves the modes of one block of lines of a fused pass in place
+    /// ([`RealFftNd::fused`](crate::spectral::RealFftNd::fused) along axis `D - 2`): spectrum
+    /// `d < D` holds `r_d` on entry and `u_d` on exit; a spectrum `D`, when the block has one,
+    /// holds `s` on entry when `c.with_source` (anything otherwise) and `p` on exit. Without
+    /// it the pressure is not computed (and there must be no source).
+    pub(crate) fn solve_lines(&self, block: LineBlock<'_>, c: Coefficients) {
         let Coefficients {
             with_source,
             a0,
             b,
             scale,
         } = c;
+        let LineBlock {
+            slab,
+            col0,
+            width,
+            n,
+            lines,
+        } = block;
         let hs = self.half_shape;
-        let m = hs[D - 1];
-        let last = D - 1;
-        let (lam_l, div_l, grad_l) = (
-            &self.lambda[last][..m],
-            &self.div[last][..m],
-            &self.grad[last][..m],
-        );
+        let (a, last) = (D - 2, D - 1);
+        assert_eq!(n, hs[a], "the lines run along axis D - 2");
+        let len = width * n;
+        let with_p = lines.len() == (D + 1) * len;
+        assert!(with_p || (lines.len() == D * len && !with_source));
+        let (us, ps) = lines.split_at_mut(D * len);
+        // The symbols of the axes before `a`, fixed in the slab.
+        let mut lam_o = 0.0;
+        let mut dsym = [Complex::default(); D];
+        let mut gsym = [Complex::default(); D];
+        let mut rest = slab;
         let mut outer = [0usize; D];
-        let mut rest = r0;
-        for d in (0..last).rev() {
+        for d in (0..a).rev() {
             outer[d] = rest % hs[d];
             rest /= hs[d];
         }
-        for q in 0..p.len() / m {
-            let r = r0 + q;
-            let mut lam_o = 0.0;
-            let mut dsym = [Complex::default(); D];
-            let mut gsym = [Complex::default(); D];
-            for d in 0..last {
-                lam_o += self.lambda[d][outer[d]];
-                dsym[d] = self.div[d][outer[d]];
-                gsym[d] = self.grad[d][outer[d]];
-            }
-            let span = q * m..(q + 1) * m;
-            let mut urow = u.each_mut().map(|v| &mut v[span.clone()]);
-            let prow = &mut p[span.clone()];
-            // The k = 0 mode (lambda = 0) only occurs at the start of row 0.
-            let k0 = if r == 0 {
-                for ud in urow.iter_mut() {
-                    ud[0] *= scale / a0;
+        for d in 0..a {
+            lam_o += self.lambda[d][outer[d]];
+            dsym[d] = self.div[d][outer[d]];
+            gsym[d] = self.grad[d][outer[d]];
+        }
+        let mut comps = us.chunks_exact_mut(len);
+        let mut comps: [&mut [Complex<f64>]; D] =
+            std::array::from_fn(|_| comps.next().expect("D velocity spectra"));
+        for t in 0..width {
+            let kl = col0 + t;
+            dsym[last] = self.div[last][kl];
+            gsym[last] = self.grad[last][kl];
+            let lam_t = lam_o + self.lambda[last][kl];
+            let line = t * n..(t + 1) * n;
+            let mut ul = comps.each_mut().map(|c| &mut c[line.clone()]);
+            let pl = &mut ps[if with_p { line } else { 0..0 }];
+            // The k = 0 mode (lambda = 0): the mean velocity changes by the mean force only.
+            let first = if slab == 0 && kl == 0 {
+                for u in ul.iter_mut() {
+                    u[0] *= scale / a0;
                 }
-                prow[0] = Complex::default();
+                if with_p {
+                    pl[0] = Complex::default();
+                }
                 1
             } else {
                 0
             };
-            for k in k0..m {
-                dsym[last] = div_l[k];
-                gsym[last] = grad_l[k];
-                let lam = lam_o + lam_l[k];
-                let a = a0 + b * lam;
-                let ia = scale / a;
-                let mut ustar = [Complex::default(); D];
-                let mut div = if with_source {
-                    -prow[k] * scale
-                } else {
-                    Complex::default()
-                };
-                for d in 0..D {
-                    ustar[d] = urow[d][k] * ia;
-                    div += dsym[d] * ustar[d];
+            // The real factors of a chunk of modes first (their divisions vectorize), then the
+            // complex arithmetic.
+            let mut i0 = first;
+            while i0 < n {
+                let i1 = (i0 + CHUNK).min(n);
+                let (mut am, mut ia, mut il) = ([0.0; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
+                for (j, &l) in self.lambda[a][i0..i1].iter().enumerate() {
+                    let lam = lam_t + l;
+                    am[j] = a0 + b * lam;
+                    ia[j] = scale / am[j];
+                    il[j] = -1.0 / lam;
                 }
-                let phi = div * (-1.0 / lam);
-                for d in 0..D {
-                    urow[d][k] = ustar[d] - gsym[d] * phi;
+                for i in i0..i1 {
+                    let j = i - i0;
+                    dsym[a] = self.div[a][i];
+                    gsym[a] = self.grad[a][i];
+                    let mut ustar = [Complex::default(); D];
+                    let mut div = if with_source {
+                        -pl[i] * scale
+                    } else {
+                        Complex::default()
+                    };
+                    for d in 0..D {
+                        ustar[d] = ul[d][i] * ia[j];
+                        div += dsym[d] * ustar[d];
+                    }
+                    let phi = div * il[j];
+                    for d in 0..D {
+                        ul[d][i] = ustar[d] - gsym[d] * phi;
+                    }
+                    if with_p {
+                        pl[i] = phi * am[j];
+                    }
                 }
-                prow[k] = phi * a;
-            }
-            for d in (0..last).rev() {
-                outer[d] += 1;
-                if outer[d] < hs[d] {
-                    break;
-                }
-                outer[d] = 0;
+                i0 = i1;
             }
         }
     }

@@ -30,47 +30,42 @@ pub fn profile<const D: usize>(n: usize) {
         force: Some(&f),
         ..Forcing::none()
     };
-    const NAMES: [&str; 7] = [
+    const NAMES: [&str; 6] = [
         "advection",
         "rhs rows + row FFTs + strided FFTs + solve",
-        "strided FFTs (forward, again)",
-        "solve (again)",
-        "inverse u",
-        "inverse p",
+        "fused pass with the solve (again)",
+        "inverse u (rest)",
+        "inverse p (rest)",
         "checks",
     ];
     let reps = 10;
-    let mut t = [0.0f64; 7];
+    let mut t = [0.0f64; 6];
     for _ in 0..reps {
-        let mut stamps = [Instant::now(); 8];
+        let mut stamps = [Instant::now(); 7];
         advection(&g, &u, AdvectionForm::SkewSymmetric, &mut adv);
         stamps[1] = Instant::now();
         let terms = [Some((1.5, &adv)), Some((-0.5, &adv))];
-        sp.forward_rhs(&g, &params, &u, terms, &forcing, 0.01);
+        sp.forward_rhs(&g, &params, &u, terms, &forcing, 0.01, true);
         stamps[2] = Instant::now();
-        for d in 0..D {
-            sp.fft.forward_axes(&mut sp.spec_u[d]);
-        }
-        stamps[3] = Instant::now();
         let c = Coefficients {
             with_source: false,
             a0: 1.0,
             b: 0.1,
             scale: 1.0,
         };
-        sp.symbols.solve(&mut sp.spec_u, &mut sp.spec_p, c);
-        stamps[4] = Instant::now();
+        sp.solve(c, true);
+        stamps[3] = Instant::now();
         for d in 0..D {
             sp.fft
-                .inverse(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice());
+                .inverse_rest(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice());
         }
+        stamps[4] = Instant::now();
+        sp.fft.inverse_rest(&mut sp.spec_p, p.as_mut_slice());
         stamps[5] = Instant::now();
-        sp.fft.inverse(&mut sp.spec_p, p.as_mut_slice());
-        stamps[6] = Instant::now();
         std::hint::black_box(max_abs_finite(&out));
         std::hint::black_box(sp.max_div(&g, &out, None));
-        stamps[7] = Instant::now();
-        for i in 0..7 {
+        stamps[6] = Instant::now();
+        for i in 0..6 {
             t[i] += (stamps[i + 1] - stamps[i]).as_secs_f64() * 1e3 / reps as f64;
         }
     }
