@@ -1,7 +1,8 @@
-//! `cargo xtask validate heart`: Peskin's left heart (`cases/heart_left.ron`) beating in a
-//! periodic box, loaded by venous reservoirs and an aortic Windkessel.
+//! `cargo xtask validate heart`: Peskin's left heart beating in a periodic box, loaded by
+//! venous reservoirs and an aortic Windkessel.
 //!
-//! Full: three beats on the case's 64^3 grid. Measured on the ventricle's cavity volume,
+//! Full: three beats on the 64^3 grid of `cases/heart_left_sinus.ron`, the best build probed
+//! so far (aortic cusps built open in sinuses of Valsalva; see the probes below). Measured on the ventricle's cavity volume,
 //! the gauges and the valve meters (see `ib_run::heart`):
 //!
 //! - `ejection_fraction` of the last beat, `(EDV - ESV) / EDV`, in the physiological
@@ -15,7 +16,7 @@
 //! - `pv_loop_closure`: how far the last beat's pressure–volume loop is from closing
 //!   (relative to its volume and pressure ranges), < 5%; `stroke_work`, its area, > 0.
 //!
-//! Quick (CI, in `--all --quick`): 48^3 (h = 0.333 cm, spacing 0.167 cm) over the first
+//! Quick (CI, in `--all --quick`): `cases/heart_left.ron` (valves built closed) at 48^3 (h = 0.333 cm, spacing 0.167 cm) over the first
 //! 0.2 s: the atrial kick and the start of the ventricular contraction. It checks that the run
 //! is stable, that the valves move the right way (the kick carries blood forward through the
 //! mitral ring, the closed aortic valve holds the aortic pressure) and the volume bookkeeping.
@@ -239,9 +240,16 @@ use std::path::Path;
 /// The quick form's end: the atrial kick and the start of the ventricular contraction.
 const QUICK_END: f64 = 0.2;
 
+/// The quick form's case: valves built closed, so that the closed aortic valve's hold on the
+/// aorta can be checked from the first step (cusps built open first have to close).
+const QUICK_CASE: &str = "heart_left";
+
+/// The full form's case: the best whole beat probed so far.
+const FULL_CASE: &str = "heart_left_sinus";
+
 /// Runs the validation.
 pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
-    let base = load_case("heart_left")?;
+    let base = load_case(if quick { QUICK_CASE } else { FULL_CASE })?;
     let spec = base.heart.as_ref().expect("the heart case has a heart");
     let period = match spec.params.ventricle_activation {
         TimeFunction::Activation { period, .. } => period,
