@@ -458,6 +458,94 @@ mod tests {
         check([2, 6, 3]);
     }
 
+    /// A fused pass whose visitor scales each mode by a function of its index gives, bit for
+    /// bit, the separate forward transform, scaling and inverse transform, for two spectra
+    /// at once and in pools of 1, 2 and 3 threads: the visitor sees every mode once, at the
+    /// index the block says.
+    #[test]
+    fn a_fused_pass_equals_the_separate_passes() {
+        fn gain(k: &[usize]) -> f64 {
+            1.0 + k
+                .iter()
+                .enumerate()
+                .map(|(d, &k)| ((d + 1) * k) as f64)
+                .sum::<f64>()
+        }
+        fn data(n: usize, seed: usize) -> Vec<f64> {
+            (0..n)
+                .map(|i| ((i * 7919 + seed) % 113) as f64 / 7.0)
+                .collect()
+        }
+        fn fused<const D: usize>(shape: [usize; D], threads: usize) -> Vec<Vec<u64>> {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let n: usize = shape.iter().product();
+                let nl = shape[D - 1];
+                let mut f = RealFftNd::new(shape);
+                let hs = f.half_shape();
+                let mut specs = vec![vec![Complex::default(); f.half_len()]; 2];
+                for (s, spec) in specs.iter_mut().enumerate() {
+                    let x = data(n, s);
+                    f.forward_rows(spec, |r, row| row.copy_from_slice(&x[r * nl..(r + 1) * nl]));
+                    f.forward_lead(spec);
+                }
+                let views = specs.iter_mut().map(|s| s.as_mut_slice()).collect();
+                f.fused(views, |b| {
+                    let len = b.width * b.n;
+                    for (s, spectrum) in b.lines.chunks_exact_mut(len).enumerate() {
+                        for t in 0..b.width {
+                            for i in 0..b.n {
+                                let mut k = ib_grid::multi_index(hs, 0);
+                                let mut rest = b.slab;
+                                for d in (0..D - 2).rev() {
+                                    k[d] = rest % hs[d];
+                                    rest /= hs[d];
+                                }
+                                k[D - 2] = i;
+                                k[D - 1] = b.col0 + t;
+                                spectrum[t * b.n + i] *= gain(&k) * (s + 1) as f64;
+                            }
+                        }
+                    }
+                });
+                specs
+                    .iter_mut()
+                    .map(|spec| {
+                        let mut back = vec![0.0; n];
+                        f.inverse_rest(spec, &mut back);
+                        back.iter().map(|v| v.to_bits()).collect()
+                    })
+                    .collect()
+            })
+        }
+        fn separate<const D: usize>(shape: [usize; D]) -> Vec<Vec<u64>> {
+            let n: usize = shape.iter().product();
+            let mut f = RealFftNd::new(shape);
+            let hs = f.half_shape();
+            (0..2)
+                .map(|s| {
+                    let mut spec = vec![Complex::default(); f.half_len()];
+                    f.forward(&data(n, s), &mut spec);
+                    for (lin, v) in spec.iter_mut().enumerate() {
+                        *v *= gain(&ib_grid::multi_index(hs, lin)) * (s + 1) as f64;
+                    }
+                    let mut back = vec![0.0; n];
+                    f.inverse(&mut spec, &mut back);
+                    back.iter().map(|v| v.to_bits()).collect()
+                })
+                .collect()
+        }
+        for threads in [1, 2, 3] {
+            assert_eq!(fused([16, 12], threads), separate([16, 12]));
+            assert_eq!(fused([6, 10, 8], threads), separate([6, 10, 8]));
+            assert_eq!(fused([1, 9, 20], threads), separate([1, 9, 20]));
+            assert_eq!(fused([3, 5, 7], threads), separate([3, 5, 7]));
+        }
+    }
+
     /// The spectrum and the inverse, bit for bit, in pools of 1, 2 and 3 threads.
     #[test]
     fn results_do_not_depend_on_the_thread_count() {
