@@ -1,11 +1,14 @@
 //! Spreading and interpolation throughput (points per second) for IB4 and IB6:
 //! 2D, 512^2 unit box, 1e5 points on a circle of radius 1/4 in natural order;
 //! 3D, 128^3 unit box, 5e4 points on a Fibonacci sphere of radius 1/4.
+//! Each on the face vector (the force and the velocity: `D` stencils a point, one per
+//! component) and on a cell-centred scalar (one stencil a point: the work per point of a
+//! scalar spreader, against which per-point goals are usually quoted).
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use ib_delta::{KernelKind, interpolate_vector, spread_vector};
-use ib_grid::{FaceVector, Grid};
+use ib_delta::{KernelKind, interpolate_cell, interpolate_vector, spread_cell, spread_vector};
+use ib_grid::{CellField, FaceVector, Grid};
 use std::f64::consts::PI;
 use std::hint::black_box;
 
@@ -47,6 +50,10 @@ fn bench_dim<const D: usize>(
     let mut f = FaceVector::zeros(grid);
     let u = FaceVector::from_fn(grid, |p| std::array::from_fn(|d| (2.0 * PI * p[d]).sin()));
     let mut out = vec![[0.0; D]; x.len()];
+    let mut fc = CellField::zeros(grid);
+    let uc = CellField::from_fn(grid, |p| (2.0 * PI * p[0]).sin());
+    let vc: Vec<f64> = v.iter().map(|v| v[0]).collect();
+    let mut outc = vec![0.0; x.len()];
     for kind in KERNELS {
         group.bench_function(BenchmarkId::new("spread_vector", kind.name()), |b| {
             b.iter(|| spread_vector(kind, grid, black_box(x), black_box(v), &mut f))
@@ -54,9 +61,15 @@ fn bench_dim<const D: usize>(
         group.bench_function(BenchmarkId::new("interpolate_vector", kind.name()), |b| {
             b.iter(|| interpolate_vector(kind, grid, black_box(&u), black_box(x), &mut out))
         });
+        group.bench_function(BenchmarkId::new("spread_cell", kind.name()), |b| {
+            b.iter(|| spread_cell(kind, grid, black_box(x), black_box(&vc), &mut fc))
+        });
+        group.bench_function(BenchmarkId::new("interpolate_cell", kind.name()), |b| {
+            b.iter(|| interpolate_cell(kind, grid, black_box(&uc), black_box(x), &mut outc))
+        });
     }
     group.finish();
-    black_box(&f);
+    black_box((&f, &fc));
 }
 
 fn bench(c: &mut Criterion) {
