@@ -601,3 +601,42 @@ fn aortic_sinuses_bulge_behind_the_cusps_and_keep_every_link_short() {
     let err = left_heart(&turned).unwrap_err().to_string();
     assert!(err.contains("aortic_valve.commissure_angle"), "{err}");
 }
+
+#[test]
+fn vein_sources_can_sit_deeper_below_the_caps() {
+    let base = LeftHeartParams::default();
+    let shallow = left_heart(&base).unwrap();
+    let mut p = base;
+    p.pulmonary_veins.source_depth = Some(0.75);
+    let deep = left_heart(&p).unwrap();
+    // The same heart: only the sources move, down the veins' axes.
+    for (a, b) in shallow.parts().iter().zip(deep.parts().iter()) {
+        assert_eq!(
+            a.structure.points(),
+            b.structure.points(),
+            "{}",
+            a.id.name()
+        );
+    }
+    let r = base.pulmonary_veins.radius;
+    let pv = deep.pulmonary_veins.structure.points();
+    let pairs = shallow.landmarks.vein_sources.iter();
+    for (a, b) in pairs.zip(&deep.landmarks.vein_sources) {
+        assert_eq!([a[0], a[1]], [b[0], b[1]]);
+        // Half a radius below the cap by default, 0.75 cm when asked.
+        let cap = pv
+            .iter()
+            .filter(|q| dist([q[0], q[1], 0.0], [a[0], a[1], 0.0]) < r + 1e-9)
+            .map(|q| q[2])
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!((cap - a[2] - 0.5 * r).abs() < 1e-12, "{a:?} under {cap}");
+        assert!((cap - b[2] - 0.75).abs() < 1e-12, "{b:?} under {cap}");
+    }
+    // Outside the vein (at or above the cap, at or below the roof): refused, naming the field.
+    for bad in [0.0, -0.1, base.pulmonary_veins.length, f64::NAN] {
+        let mut q = base;
+        q.pulmonary_veins.source_depth = Some(bad);
+        let err = left_heart(&q).unwrap_err().to_string();
+        assert!(err.contains("pulmonary_veins.source_depth"), "{bad}: {err}");
+    }
+}

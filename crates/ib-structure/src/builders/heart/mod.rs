@@ -276,7 +276,10 @@ pub fn left_heart(p: &LeftHeartParams) -> Result<LeftHeart, HeartError> {
         let rows = vessels::TubeRows::new(g, pvp.length, s, None);
         let vein = vessels::capped_tube(&mut pv, &ring, g, &rows, s, st, &format!("vein {i}"));
         pv.anchor(&vein.cap, pvp.anchor_stiffness);
-        sources.push(vein.inside);
+        sources.push(match pvp.source_depth {
+            Some(depth) => vein.below_cap(depth),
+            None => vein.inside,
+        });
         vein_rings.push(ring);
     }
 

@@ -260,6 +260,12 @@ pub struct PulmonaryVeinParams {
     /// Total stiffness of the tethers holding each cap's points at their initial positions,
     /// dyn/cm, >= 0 (0: free caps).
     pub anchor_stiffness: f64,
+    /// Depth of each vein's source below its cap on the vein's axis, cm, in `(0, length)`;
+    /// `None` (the default): half a radius. The pressure a source's law reads is the
+    /// kernel-weighted pressure at the source, so a source within a kernel's reach of the cap
+    /// reads the cap's own pressure spike (the anchors and the tube's tension meet there)
+    /// instead of the lumen's.
+    pub source_depth: Option<f64>,
 }
 
 /// Parameters of [`left_heart`](super::left_heart). CGS units (cm, g, s; stiffness in dyn/cm,
@@ -408,6 +414,7 @@ impl Default for LeftHeartParams {
                 fiber_stiffness: 2.0e5,
                 cross_stiffness: 1.0e5,
                 anchor_stiffness: 1.0e6,
+                source_depth: None,
             },
             ventricle_activation: TimeFunction::Activation {
                 period: HEART_PERIOD,

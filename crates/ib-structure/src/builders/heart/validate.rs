@@ -262,6 +262,17 @@ impl LeftHeartParams {
         positive("pulmonary_veins.fiber_stiffness", pv.fiber_stiffness)?;
         positive("pulmonary_veins.cross_stiffness", pv.cross_stiffness)?;
         non_negative("pulmonary_veins.anchor_stiffness", pv.anchor_stiffness)?;
+        if let Some(d) = pv.source_depth {
+            require(
+                d.is_finite() && d > 0.0 && d < pv.length,
+                "pulmonary_veins.source_depth",
+                d,
+                &format!(
+                    "a depth in cm below the cap inside the vein, in (0, pulmonary_veins.length = {})",
+                    pv.length
+                ),
+            )?;
+        }
 
         activation("ventricle_activation", &self.ventricle_activation)?;
         activation("atrium_activation", &self.atrium_activation)?;

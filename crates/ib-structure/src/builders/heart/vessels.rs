@@ -190,6 +190,16 @@ pub(crate) struct Tube {
     pub cap: Vec<usize>,
     /// The rows of the wall, the ring copy first.
     pub rows: Vec<Vec<usize>>,
+    /// Centre of the cap.
+    pub cap_center: [f64; 3],
+}
+
+impl Tube {
+    /// The point on the axis `depth` below the cap.
+    pub fn below_cap(&self, depth: f64) -> [f64; 3] {
+        let [x, y, z] = self.cap_center;
+        [x, y, z - depth]
+    }
 }
 
 /// Builds a capped tube over the ring copy `bottom` (points of `ring`, in order).
@@ -274,5 +284,6 @@ pub(crate) fn capped_tube(
         inside: [cx, cy, top_z - 0.5 * r],
         cap: cap_points,
         rows,
+        cap_center: [cx, cy, top_z],
     }
 }
