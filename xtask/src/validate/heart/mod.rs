@@ -221,6 +221,52 @@
 //! free edge); a grid locally refined at the valves. Then the three-beat run. A 64^3 beat
 //! costs ~22 minutes at 0.078 s per step; the 96^3 probe ran 0.36 s in 30 minutes (two
 //! threads, the machine shared), ~70 minutes per beat.
+//!
+//! ## Three beats (2026-12-23, session 15)
+//!
+//! `cargo xtask validate heart` (this full form, on `heart_left_sinus.ron`, one thread:
+//! `RAYON_NUM_THREADS=1`, a second job on the other core for part of it): 50000 steps in
+//! 4219 s, 1406 s per beat (0.084 s per step), stable (largest velocity 914 cm/s, CFL 0.18),
+//! Reynolds number 3325 (42.6 cm/s mean through the 2.6 cm mitral ring). Per beat:
+//!
+//! | beat | EDV / ESV (EF) | mitral fwd / back | aortic fwd / back | peak LV | aorta | veins in | aortic sink |
+//! |---|---|---|---|---|---|---|---|
+//! | 1 | 121.6 / 90.9 mL (0.25) | 16.3 / 11.6 mL | 22.1 / 9.4 mL | 158 mmHg | 0–86 mmHg | 9.0 mL | −10.5 mL |
+//! | 2 | 109.4 / 75.3 (0.31) | 15.4 / 19.8 | 15.0 / 4.7 | 136 | 34–54 | 0.1 | −11.0 |
+//! | 3 | 94.5 / 61.1 (0.35) | 17.8 / 25.7 | 8.6 / 3.7 | 98 | 22–35 | −0.1 | −5.6 |
+//!
+//! (`veins in` and `aortic sink` integrate `s_vein_*` and `s_aorta` of `diagnostics.csv`
+//! over the beat.) Metrics: `ejection_fraction` 0.353 (fails, goal 0.45–0.70),
+//! `aortic_regurgitant_fraction` 0.429 and `mitral_regurgitant_fraction` 1.44 (fail),
+//! `volume_bookkeeping_error` 0.0157 (passes), `pv_loop_closure` 0.373 (fails),
+//! `stroke_work` 3.37e6 erg (passes).
+//!
+//! What this says: **the heart drains.** After the first beat the pulmonary veins deliver
+//! nothing (0.1 and −0.1 mL a beat) while the Windkessel goes on draining the aorta, so the
+//! ventricle, the aortic pressure and the stroke shrink beat by beat, the loop cannot close,
+//! and the rising EF is the smaller heart's. The cause is where the vein sources sit: half
+//! a vein radius (0.275 cm, 1.1 h) below the caps, inside the pressure spike that the caps
+//! carry (their anchors and the tube's tension meet there). The pressure at the source
+//! points, read from the `fluid_*.vti` snapshots of the run, is 11–18 mmHg all beat, against
+//! 1–7 mmHg halfway down the veins and the LA gauge's −5 to 11; a reservoir of 10 mmHg behind
+//! 40 dyn s/cm^5 then sees no drop to drive its flow. Mitral backflow over forward above 1
+//! is the same loss seen at the valve: with no venous return the atrium refills from the
+//! ventricle.
+//!
+//! `pulmonary_veins.source_depth: Some(0.75)` (the sources halfway down the 1.5 cm veins)
+//! over the first beat (`ib run` on the case with it and `end_time: 0.9`): veins in 17.8 mL
+//! (against 9.0), aortic sink −9.6 mL; EF 0.26 (121.5 to 89.6 mL), aortic 21.7 / 10.0 (RF
+//! 0.46), mitral 18.5 / 12.5 (0.67). The atrium holds 53 mL at the end of the ejection (46
+//! without) at 3.5–4.7 mmHg through diastole (1.2–2.7), but the ventricle fills no faster
+//! (102.5 mL at 0.66 s against 102.1): the narrowed mitral funnel passes only ~18 mL/s at a
+//! 4–5 mmHg gradient, its orifice (2.9 h across at 64^3) the same kernel-wide plug as the
+//! aortic cusps'. The run binary includes this session's fused FFT pass (round-off
+//! differences only). In diastole the deep sources still read ~9.7 mmHg at 10 mL/s, so the
+//! narrow veins (2.2 h in radius) are resistive at this grid too.
+//!
+//! What remains, in order: venous return that balances the aortic drain (sources clear of
+//! the caps, wider or shorter veins); a mitral orifice the grid resolves (the funnel is
+//! stenotic in filling and leaks in systole); then the valves' coaptation.
 
 mod metrics;
 mod pictures;
