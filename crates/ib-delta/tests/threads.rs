@@ -31,11 +31,7 @@ fn bits(x: &[f64]) -> Vec<u64> {
 }
 
 fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(f)
+    ib_grid::par::in_pool(threads, f).expect("a rayon pool")
 }
 
 /// Random points. Along a periodic axis: a third anywhere in three periods, a third within a

@@ -7,6 +7,21 @@
 
 use rayon::prelude::*;
 
+/// Runs `f` in a new rayon pool of `threads` threads (0: rayon's default) and returns its
+/// result: how the determinism tests compare one thread with several.
+///
+/// # Errors
+/// If rayon cannot build the pool.
+pub fn in_pool<R: Send>(
+    threads: usize,
+    f: impl FnOnce() -> R + Send,
+) -> Result<R, rayon::ThreadPoolBuildError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    Ok(pool.install(f))
+}
+
 /// Values per block: 128 KiB of `f64`, enough work to pay for a task and small enough to
 /// balance two to a few dozen threads on the grids of interest.
 pub const BLOCK: usize = 1 << 14;

@@ -46,11 +46,7 @@ fn outputs<const D: usize>(grid: &Grid<D>) -> Vec<Vec<u64>> {
 }
 
 fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(f)
+    ib_grid::par::in_pool(threads, f).expect("a rayon pool")
 }
 
 #[test]

@@ -458,6 +458,18 @@ mod tests {
         check([2, 6, 3]);
     }
 
+    /// `f()` in a rayon pool of `threads` threads.
+    fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
+        ib_grid::par::in_pool(threads, f).expect("a rayon pool")
+    }
+
+    /// Test values, different for each `seed`.
+    fn data(n: usize, seed: usize) -> Vec<f64> {
+        (0..n)
+            .map(|i| ((i * 7919 + seed) % 113) as f64 / 7.0)
+            .collect()
+    }
+
     /// A fused pass whose visitor scales each mode by a function of its index gives, bit for
     /// bit, the separate forward transform, scaling and inverse transform, for two spectra
     /// at once and in pools of 1, 2 and 3 threads: the visitor sees every mode once, at the
@@ -471,17 +483,8 @@ mod tests {
                 .map(|(d, &k)| ((d + 1) * k) as f64)
                 .sum::<f64>()
         }
-        fn data(n: usize, seed: usize) -> Vec<f64> {
-            (0..n)
-                .map(|i| ((i * 7919 + seed) % 113) as f64 / 7.0)
-                .collect()
-        }
         fn fused<const D: usize>(shape: [usize; D], threads: usize) -> Vec<Vec<u64>> {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            in_pool(threads, || {
                 let n: usize = shape.iter().product();
                 let nl = shape[D - 1];
                 let mut f = RealFftNd::new(shape);
@@ -550,13 +553,9 @@ mod tests {
     #[test]
     fn results_do_not_depend_on_the_thread_count() {
         fn run<const D: usize>(shape: [usize; D], threads: usize) -> (Vec<u64>, Vec<u64>) {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            in_pool(threads, || {
                 let n: usize = shape.iter().product();
-                let x: Vec<f64> = (0..n).map(|i| ((i * 7919) % 113) as f64 / 7.0).collect();
+                let x = data(n, 0);
                 let mut f = RealFftNd::new(shape);
                 let mut spec = vec![Complex::default(); f.half_len()];
                 f.forward(&x, &mut spec);

@@ -17,11 +17,8 @@ fn run(case: &case::Case, threads: usize) -> (Vec<u8>, Vec<u8>) {
     let dir = tempfile::tempdir().unwrap();
     let mut opts = RunOptions::new(dir.path().to_path_buf());
     opts.checkpoint_every = NonZeroUsize::new(STEPS);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| run_case(case, &opts, &mut Silent))
+    ib_grid::par::in_pool(threads, || run_case(case, &opts, &mut Silent))
+        .expect("a rayon pool")
         .unwrap_or_else(|e| panic!("{}: {e}", case.name));
     let read = |f: &str| std::fs::read(dir.path().join(f)).unwrap();
     (read(CHECKPOINT_FILE), read("diagnostics.csv"))
