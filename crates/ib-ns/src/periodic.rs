@@ -216,7 +216,7 @@ impl<const D: usize> Spectral<D> {
 /// scratch, the advection and predictor fields, one cell field for the divergence check) are
 /// allocated in [`new`](Self::new) (the per-thread ones on the first step in a larger pool);
 /// `step` allocates only small bookkeeping: the lists of row slices of the parallel strided FFT
-/// passes and the per-thread flags rayon's `par_bridge` keeps for the per-mode solve.
+/// passes (one pointer per row, per spectrum, per pass).
 ///
 /// # Threads
 ///
