@@ -186,8 +186,9 @@
 //! The open-0.45 probe through a whole beat the same way: aortic 22.1 mL forward, 9.4 back
 //! (0.43; 4.6 mL before the ejection, 4.8 after), 5–6 mL/s back through the diastole at
 //! 51–63 mmHg; mitral 16.3 forward, 11.5 back (0.71); ejection fraction 0.25 (121.6 to 90.9
-//! mL); bookkeeping within 0.35 mL (1.1% of the 30.7 mL stroke). This build is shipped as
-//! `cases/heart_left_sinus.ron` (`ib run` on it is this probe). The two 0.9 s runs took 29
+//! mL); bookkeeping within 0.35 mL (1.1% of the 30.7 mL stroke). This build was shipped as
+//! `cases/heart_left_sinus.ron` (`ib run` on it was this probe; session 15 moved its vein
+//! sources deeper, below). The two 0.9 s runs took 29
 //! and 23 minutes on one thread (21–27 minutes per beat), each with another probe on the
 //! other core.
 //!
@@ -244,12 +245,12 @@
 //! What this says: **the heart drains.** After the first beat the pulmonary veins deliver
 //! nothing (0.1 and −0.1 mL a beat) while the Windkessel goes on draining the aorta, so the
 //! ventricle, the aortic pressure and the stroke shrink beat by beat, the loop cannot close,
-//! and the rising EF is the smaller heart's. The cause is where the vein sources sit: half
-//! a vein radius (0.275 cm, 1.1 h) below the caps, inside the pressure spike that the caps
-//! carry (their anchors and the tube's tension meet there). The pressure at the source
-//! points, read from the `fluid_*.vti` snapshots of the run, is 11–18 mmHg all beat, against
-//! 1–7 mmHg halfway down the veins and the LA gauge's −5 to 11; a reservoir of 10 mmHg behind
-//! 40 dyn s/cm^5 then sees no drop to drive its flow. Mitral backflow over forward above 1
+//! and the rising EF is the smaller heart's. The pressure at the vein sources, which sit half
+//! a vein radius (0.275 cm, 1.1 h) below the caps, read from the `fluid_*.vti` snapshots of
+//! the run (trilinear between cell centres), is 11–18 mmHg all beat, against 1–7 mmHg halfway
+//! down the veins and the LA gauge's −5 to 11: the source sits in a pressure spike at the
+//! anchored cap (where the anchors and the tube's tension meet), and a reservoir of 10 mmHg
+//! behind 40 dyn s/cm^5 sees no drop to drive its flow. Mitral backflow over forward above 1
 //! is the same loss seen at the valve: with no venous return the atrium refills from the
 //! ventricle.
 //!
@@ -261,8 +262,20 @@
 //! (102.5 mL at 0.66 s against 102.1): the narrowed mitral funnel passes only ~18 mL/s at a
 //! 4–5 mmHg gradient, its orifice (2.9 h across at 64^3) the same kernel-wide plug as the
 //! aortic cusps'. The run binary includes this session's fused FFT pass (round-off
-//! differences only). In diastole the deep sources still read ~9.7 mmHg at 10 mL/s, so the
-//! narrow veins (2.2 h in radius) are resistive at this grid too.
+//! differences only).
+//!
+//! `cases/heart_left_sinus.ron` now has `source_depth: Some(0.75)`: the full form's next run
+//! is of that build. Two beats of it (`ib run` with `end_time` 1.7, one thread, the
+//! machine shared for part of it): beat 2 EDV 112.5 / ESV 74.3 mL (EF 0.34; 0.31 before),
+//! aortic 13.8 / 5.6 mL (RF 0.40; 0.31), mitral 21.1 / 24.8 (1.17; 1.29), peak LV 133 mmHg,
+//! aorta 33–52; veins in 3.4 mL (0.1), aortic sink −9.3 (−11.0). Better, and still draining.
+//! Each source's law (10 mmHg behind 40 dyn s/cm^5 per vein) puts 9.7–10.0 mmHg at the
+//! source while the atrium sits at −5 to 6 mmHg; from the per-vein flows (0.7–11 mL/s), the
+//! path from source to atrium costs 1800 (first systole) to 8100 (second beat) dyn s/cm^5 per
+//! vein, 45–200 times the reservoir's own resistance and ~2000 times Poiseuille's for a
+//! 0.55 cm tube: at 2.2 h in radius the veins are plugged by their own kernel-wide walls, and
+//! more so in the second beat. So the cap's spike was half the story (moving the sources
+//! doubled the first beat's return); the veins' own resistance is the rest.
 //!
 //! What remains, in order: venous return that balances the aortic drain (sources clear of
 //! the caps, wider or shorter veins); a mitral orifice the grid resolves (the funnel is
