@@ -155,11 +155,16 @@ impl<const D: usize> RealFftNd<D> {
         assert_eq!(output.len(), self.half_len());
         for d in 0..D - 2 {
             let fft = self.fwd[d].clone();
-            let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
-                fft.process_with_scratch(b.lines, scratch)
-            };
-            strided(vec![output], self.half_shape, d, self.work(), pass);
+            self.axis(&*fft, output, d);
         }
+    }
+
+    /// `fft` along every line of axis `d` of the half spectrum `data`.
+    fn axis(&mut self, fft: &dyn Fft<f64>, data: &mut [Complex<f64>], d: usize) {
+        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
+            fft.process_with_scratch(b.lines, scratch)
+        };
+        strided(vec![data], self.half_shape, d, self.work(), pass);
     }
 
     /// The last strided axis (`D - 2`) of the forward transforms of every spectrum of `specs`
@@ -205,20 +210,14 @@ impl<const D: usize> RealFftNd<D> {
         });
         self.forward_lead(output);
         let fft = self.fwd[D - 2].clone();
-        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
-            fft.process_with_scratch(b.lines, scratch)
-        };
-        strided(vec![output], self.half_shape, D - 2, self.work(), pass);
+        self.axis(&*fft, output, D - 2);
     }
 
     /// Inverse transform of the half spectrum `input` (destroyed) into `output`, unnormalized.
     #[cfg(test)]
     pub(crate) fn inverse(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
         let fft = self.inv[D - 2].clone();
-        let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
-            fft.process_with_scratch(b.lines, scratch)
-        };
-        strided(vec![&mut *input], self.half_shape, D - 2, self.work(), pass);
+        self.axis(&*fft, input, D - 2);
         self.inverse_rest(input, output);
     }
 
@@ -235,10 +234,7 @@ impl<const D: usize> RealFftNd<D> {
         assert_eq!(input.len(), self.half_len());
         for d in (0..D - 2).rev() {
             let fft = self.inv[d].clone();
-            let pass = |b: LineBlock<'_>, scratch: &mut [Complex<f64>]| {
-                fft.process_with_scratch(b.lines, scratch)
-            };
-            strided(vec![&mut *input], self.half_shape, d, self.work(), pass);
+            self.axis(&*fft, input, d);
         }
         let c2r = self.c2r.clone();
         let work = self.work();
