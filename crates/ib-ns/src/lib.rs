@@ -56,7 +56,7 @@
 //!
 //! let dt = 0.05;
 //! let info = solver.step(&mut state, &Forcing::none(), dt).unwrap();
-//! assert!(info.max_div < 1e-12);
+//! assert!(info.max_div.unwrap() < 1e-12);
 //!
 //! let g = crank_nicolson_amplification(0.1, dt, mac_laplacian_eigenvalue([1.0, 1.0], h));
 //! let mut expected = u0;

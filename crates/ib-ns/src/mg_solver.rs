@@ -77,6 +77,7 @@ pub struct MultigridSolver<const D: usize> {
     div: CellField<D>,
     phi: CellField<D>,
     any_outflow: bool,
+    check_div: bool,
 }
 
 impl<const D: usize> MultigridSolver<D> {
@@ -109,6 +110,7 @@ impl<const D: usize> MultigridSolver<D> {
             div: CellField::zeros(grid),
             phi: CellField::zeros(grid),
             any_outflow,
+            check_div: true,
         })
     }
 
@@ -279,6 +281,10 @@ impl<const D: usize> FluidSolver<D> for MultigridSolver<D> {
     /// this switch has no effect here.
     fn set_pressure_output(&mut self, _on: bool) {}
 
+    fn set_divergence_check(&mut self, on: bool) {
+        self.check_div = on;
+    }
+
     /// # Panics
     /// If a field of `state` or `forcing` does not match the solver grid.
     #[track_caller]
@@ -412,11 +418,14 @@ impl<const D: usize> FluidSolver<D> for MultigridSolver<D> {
         if !finite {
             return Err(FluidError::NonFinite { what: "velocity" });
         }
-        divergence(g, &state.u, &mut self.div);
-        let mut max_div = 0.0f64;
-        for (k, v) in self.div.as_slice().iter().enumerate() {
-            max_div = max_div.max((v - source.map_or(0.0, |s| s[k])).abs());
-        }
+        let max_div = self.check_div.then(|| {
+            divergence(g, &state.u, &mut self.div);
+            let mut max_div = 0.0f64;
+            for (k, v) in self.div.as_slice().iter().enumerate() {
+                max_div = max_div.max((v - source.map_or(0.0, |s| s[k])).abs());
+            }
+            max_div
+        });
         Ok(StepInfo {
             max_div,
             max_velocity,

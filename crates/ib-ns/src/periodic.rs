@@ -232,6 +232,7 @@ pub struct PeriodicFftSolver<const D: usize> {
     adv: FaceVector<D>,
     pred: FaceVector<D>,
     pressure: bool,
+    check_div: bool,
 }
 
 impl<const D: usize> PeriodicFftSolver<D> {
@@ -261,6 +262,7 @@ impl<const D: usize> PeriodicFftSolver<D> {
             adv: FaceVector::zeros(grid),
             pred: FaceVector::zeros(grid),
             pressure: true,
+            check_div: true,
         })
     }
 
@@ -275,6 +277,12 @@ impl<const D: usize> PeriodicFftSolver<D> {
     /// See [`set_pressure_output`](Self::set_pressure_output).
     pub fn pressure_output(&self) -> bool {
         self.pressure
+    }
+
+    /// Same as [`FluidSolver::set_divergence_check`]: off, a step skips the divergence of
+    /// `u^{n+1}` (one stencil sweep over the velocity and a reduction).
+    pub fn set_divergence_check(&mut self, on: bool) {
+        self.check_div = on;
     }
 
     #[track_caller]
@@ -321,6 +329,10 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
 
     fn set_pressure_output(&mut self, on: bool) {
         self.pressure = on;
+    }
+
+    fn set_divergence_check(&mut self, on: bool) {
+        self.check_div = on;
     }
 
     /// # Panics
@@ -404,7 +416,9 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
         if !finite {
             return Err(FluidError::NonFinite { what: "velocity" });
         }
-        let max_div = self.spectral.max_div(g, &state.u, forcing.source);
+        let max_div = self
+            .check_div
+            .then(|| self.spectral.max_div(g, &state.u, forcing.source));
         Ok(StepInfo {
             max_div,
             max_velocity,

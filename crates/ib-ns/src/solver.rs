@@ -25,6 +25,12 @@ pub trait FluidSolver<const D: usize>: Send {
     /// `state.p` then keeps its last computed value.
     fn set_pressure_output(&mut self, on: bool);
 
+    /// Whether `step` measures `max |D u^{n+1} - s|` into [`StepInfo::max_div`] (on by
+    /// default). The check is a diagnostic: it reads the whole velocity once more and changes
+    /// nothing in the state, so a driver that reports it only at output steps turns it off
+    /// between them (`max_div` is then `None`).
+    fn set_divergence_check(&mut self, on: bool);
+
     /// Advances `state` by `dt` under `forcing`.
     ///
     /// # Errors

@@ -80,8 +80,11 @@ impl<const D: usize> Default for Forcing<'_, D> {
 /// What a step reports.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepInfo {
-    /// `max |D u^{n+1} - s|` over the cells (round-off for an exact projection).
-    pub max_div: f64,
+    /// `max |D u^{n+1} - s|` over the cells (round-off for an exact projection); `None` when
+    /// the check was off for this step ([`FluidSolver::set_divergence_check`]).
+    ///
+    /// [`FluidSolver::set_divergence_check`]: crate::FluidSolver::set_divergence_check
+    pub max_div: Option<f64>,
     /// Largest face velocity component, `max_d max |u_d^{n+1}|`.
     pub max_velocity: f64,
     /// Advective Courant number `max_velocity dt / h`.

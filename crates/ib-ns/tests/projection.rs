@@ -164,7 +164,7 @@ macro_rules! projection_tests {
                         du.axpy(-1.0, &s);
                         let tol = 1e-11 * state.u.max_abs() / g.h();
                         assert!(du.max_abs() < tol, "{adv:?}: {} vs {tol}", du.max_abs());
-                        assert_eq!(info.max_div, du.max_abs());
+                        assert_eq!(info.max_div, Some(du.max_abs()));
                         assert_eq!(info.max_velocity, state.u.max_abs());
                         assert!((info.cfl - info.max_velocity * 0.01 / g.h()).abs() < 1e-15);
                     }
@@ -318,6 +318,40 @@ macro_rules! projection_tests {
                 assert_eq!(a.n_prev, b.n_prev);
                 assert!(a.p.max_abs() > 0.0);
                 assert_eq!(b.p.max_abs(), 0.0);
+            }
+
+            #[test]
+            fn the_divergence_check_can_be_skipped_without_changing_the_step() {
+                let g = grid();
+                let mut rng = seeded(18);
+                let u0 = random_vector(&g, &mut rng);
+                let f = random_vector(&g, &mut rng);
+                let s = balanced_source(&g, &mut rng);
+                let forcing = Forcing {
+                    force: Some(&f),
+                    source: Some(&s),
+                    ..Forcing::none()
+                };
+                let p = params(Advection::SkewSymmetric);
+                let mut on = PeriodicFftSolver::new(&g, p).unwrap();
+                let mut off = PeriodicFftSolver::new(&g, p).unwrap();
+                off.set_divergence_check(false);
+                let mut a = FluidState::from_velocity(&g, u0.clone());
+                let mut b = FluidState::from_velocity(&g, u0);
+                for _ in 0..3 {
+                    let ia = on.step(&mut a, &forcing, 0.01).unwrap();
+                    let ib = off.step(&mut b, &forcing, 0.01).unwrap();
+                    assert!(ia.max_div.is_some_and(|d| d < 1e-9), "{ia:?}");
+                    assert_eq!(ib.max_div, None);
+                    assert_eq!((ia.max_velocity, ia.cfl), (ib.max_velocity, ib.cfl));
+                }
+                assert_eq!(a.u, b.u);
+                assert_eq!(a.p, b.p);
+                assert_eq!(a.n_prev, b.n_prev);
+                FluidSolver::set_divergence_check(&mut off, true);
+                let ia = on.step(&mut a, &forcing, 0.01).unwrap();
+                let ib = off.step(&mut b, &forcing, 0.01).unwrap();
+                assert_eq!(ia.max_div, ib.max_div);
             }
 
             #[test]

@@ -40,7 +40,7 @@ fn stokes_decay<const D: usize>(n: usize, u0: impl Fn([f64; D]) -> [f64; D], mod
             rel < 1e-13,
             "D = {D}, step {step}: relative deviation {rel:e}"
         );
-        assert!(info.max_div < 1e-13 * init.max_abs() / g.h());
+        assert!(info.max_div.unwrap() < 1e-13 * init.max_abs() / g.h());
         assert!(state.p.max_abs() < 1e-13 * init.max_abs());
     }
     // and the semi-discrete rate is not the continuum one: the test can tell them apart
@@ -85,7 +85,7 @@ fn ns_errors<const D: usize>(
                 1.0 - jitter
             };
         let info = solver.step(&mut state, &Forcing::none(), dt).unwrap();
-        assert!(info.max_div < 1e-12 * info.max_velocity / g.h());
+        assert!(info.max_div.unwrap() < 1e-12 * info.max_velocity / g.h());
     }
     let eu = vector_error(g, &state.u, |x| u(x, t_end));
     let ep = cell_error_modulo_constant(g, &state.p, |x| p(x, t_end - 0.5 * dt));

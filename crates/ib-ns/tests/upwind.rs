@@ -71,7 +71,7 @@ fn shear_layer(n: usize, advection: Advection, t_end: f64) -> ShearLayerRun {
     let mut e = e0;
     for _ in 0..steps {
         let info = solver.step(&mut state, &Forcing::none(), dt).unwrap();
-        assert!(info.max_div < 1e-10, "{}", info.max_div);
+        assert!(info.max_div.unwrap() < 1e-10, "{}", info.max_div.unwrap());
         let next = kinetic_energy(&g, &state.u, 1.0);
         run.max_energy_increase = run.max_energy_increase.max((next - e) / e0);
         run.increasing_steps += (next > e) as usize;

@@ -84,7 +84,11 @@ both_dimensions!(
             let dt = 0.05;
             for _ in 0..400 {
                 let info = solver.step(&mut state, &forcing, dt).unwrap();
-                assert!(info.max_div < 1e-9, "div {}", info.max_div);
+                assert!(
+                    info.max_div.unwrap() < 1e-9,
+                    "div {}",
+                    info.max_div.unwrap()
+                );
             }
             let exact = |x: [f64; D]| gx / (2.0 * mu) * x[1] * (1.0 - x[1]);
             let e = max_err(&g, &state.u, 0, exact);
@@ -268,7 +272,11 @@ fn variable_density_keeps_a_uniform_translation_and_projects_at_ratio_1000() {
     };
     for _ in 0..5 {
         let info = solver.step(&mut state, &forcing, 0.01).unwrap();
-        assert!(info.max_div < 1e-8, "div {}", info.max_div);
+        assert!(
+            info.max_div.unwrap() < 1e-8,
+            "div {}",
+            info.max_div.unwrap()
+        );
     }
     let mut diff = state.u.clone();
     diff.axpy(-1.0, &u0);
@@ -280,9 +288,23 @@ fn variable_density_keeps_a_uniform_translation_and_projects_at_ratio_1000() {
         [(tau * x[0]).sin(), (tau * x[1]).cos() * (tau * x[0]).sin()]
     });
     let mut state = FluidState::from_velocity(&g, u1);
+    let mut unchecked = state.clone();
     let info = solver.step(&mut state, &forcing, 0.01).unwrap();
-    assert!(info.max_div < 1e-8 * n as f64, "div {}", info.max_div);
+    assert!(
+        info.max_div.unwrap() < 1e-8 * n as f64,
+        "div {}",
+        info.max_div.unwrap()
+    );
     assert!(info.linear_iterations > 0);
+
+    // Without the divergence check the step is the same, and says it did not measure.
+    let mut solver =
+        MultigridSolver::new(&g, params(1.0, 0.01, Advection::SkewSymmetric, 0.0)).unwrap();
+    solver.set_divergence_check(false);
+    let skipped = solver.step(&mut unchecked, &forcing, 0.01).unwrap();
+    assert_eq!(skipped.max_div, None);
+    assert_eq!(skipped.max_velocity, info.max_velocity);
+    assert_eq!(unchecked.u, state.u);
 }
 
 #[test]

@@ -43,10 +43,10 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("ib_step");
     g.sample_size(10);
     let mut sim = membrane_512();
-    sim.set_pressure_output(false);
+    sim.set_output_step(false);
     g.bench_function("membrane_2d_512", |b| b.iter(|| sim.step().unwrap()));
     let mut sim = sphere_128();
-    sim.set_pressure_output(false);
+    sim.set_output_step(false);
     g.bench_function("sphere_membrane_3d_128", |b| b.iter(|| sim.step().unwrap()));
     g.finish();
 }

@@ -64,7 +64,8 @@ pub fn row<const D: usize>(sim: &Simulation<D>) -> Vec<f64> {
         sim.dt(),
         ib_grid::ops::kinetic_energy(grid, &sim.fluid().u, rho),
         sim.elastic_energy(),
-        info.map_or(0.0, |i| i.max_div),
+        // No step yet: 0; a step that did not measure (never one a row is written for): NaN.
+        info.map_or(0.0, |i| i.max_div.unwrap_or(f64::NAN)),
         sim.fluid().u.max_abs(),
         sim.fluid().u.max_abs() * sim.dt() / grid.h(),
     ];

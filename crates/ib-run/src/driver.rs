@@ -328,7 +328,7 @@ fn drive<const D: usize>(
         }
         let t = sim.time();
         let next = sim.step_index() + 1;
-        sim.set_pressure_output(row_due(next));
+        sim.set_output_step(row_due(next));
         if let Err(source) = sim.step() {
             let step = sim.step_index() + 1;
             return Err(match watch.diagnose_error(step, t + sim.dt(), &source) {

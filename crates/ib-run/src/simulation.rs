@@ -361,6 +361,23 @@ impl<const D: usize> Simulation<D> {
         self.solver.set_pressure_output(self.pressure_on);
     }
 
+    /// Whether the next steps measure `max |D u - s|` into the step info (on at the start).
+    /// It is a diagnostic that changes nothing in the run, so a driver turns it off between
+    /// the steps whose diagnostics it writes.
+    pub fn set_divergence_check(&mut self, on: bool) {
+        self.solver.set_divergence_check(on);
+    }
+
+    /// Whether the next steps are output steps: on, they compute the pressure and measure the
+    /// divergence; off (between outputs) they skip both where they can
+    /// ([`set_pressure_output`](Self::set_pressure_output),
+    /// [`set_divergence_check`](Self::set_divergence_check)). The velocity and the structures
+    /// are the same either way.
+    pub fn set_output_step(&mut self, on: bool) {
+        self.set_pressure_output(on);
+        self.set_divergence_check(on);
+    }
+
     /// Total excess mass of all structures.
     pub fn excess_mass(&self) -> f64 {
         self.bodies

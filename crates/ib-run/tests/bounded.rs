@@ -93,7 +93,11 @@ fn the_inflow_profile_is_written_into_the_boundary_faces() {
     assert_eq!(sim.solver().name(), "multigrid projection");
     for _ in 0..c.steps() {
         let info = sim.step().unwrap();
-        assert!(info.max_div < 1e-8, "div {}", info.max_div);
+        assert!(
+            info.max_div.unwrap() < 1e-8,
+            "div {}",
+            info.max_div.unwrap()
+        );
     }
     let g = sim.grid().clone();
     let u = sim.fluid().u.component(0);

@@ -80,7 +80,11 @@ fn a_membrane_around_a_source_grows_at_the_source_rate() {
     let a0 = body(&sim);
     for _ in 0..c.steps() {
         let info = sim.step().unwrap();
-        assert!(info.max_div < 1e-9, "div u - s = {}", info.max_div);
+        assert!(
+            info.max_div.unwrap() < 1e-9,
+            "div u - s = {}",
+            info.max_div.unwrap()
+        );
     }
     let t = sim.time();
     // dA/dt = Q (1 - A): A(t) = 1 - (1 - A0) e^{-Q t} (V = 1).

@@ -55,7 +55,7 @@ fn cases(quick: bool) -> anyhow::Result<Vec<Case>> {
         goal_ms: 2.0,
         time: Box::new(move || {
             let mut sim = build::<2>(&tg2)?;
-            sim.set_pressure_output(false);
+            sim.set_output_step(false);
             time_steps(&mut sim, 2, (10, 40), 1.0)
         }),
     });
@@ -65,7 +65,7 @@ fn cases(quick: bool) -> anyhow::Result<Vec<Case>> {
         goal_ms: 25.0,
         time: Box::new(move || {
             let mut sim = build::<3>(&tg3)?;
-            sim.set_pressure_output(false);
+            sim.set_output_step(false);
             time_steps(&mut sim, 1, (5, 20), 2.0)
         }),
     });
@@ -76,7 +76,7 @@ fn cases(quick: bool) -> anyhow::Result<Vec<Case>> {
         goal_ms: 4.0,
         time: Box::new(move || {
             let mut sim = build::<2>(&membrane)?;
-            sim.set_pressure_output(false);
+            sim.set_output_step(false);
             time_steps(&mut sim, 2, (10, 40), 1.0)
         }),
     });
@@ -95,7 +95,7 @@ fn cases(quick: bool) -> anyhow::Result<Vec<Case>> {
         goal_ms: 45.0,
         time: Box::new(move || {
             let mut sim = build::<3>(&sphere)?;
-            sim.set_pressure_output(false);
+            sim.set_output_step(false);
             time_steps(&mut sim, 1, (3, 10), 2.0)
         }),
     });

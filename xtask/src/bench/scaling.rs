@@ -95,7 +95,7 @@ pub fn grid_scaling<const D: usize>(grids: &[usize]) -> anyhow::Result<Vec<Scali
     for &n in grids {
         let case = taylor_green::case_at::<D>(&base, n, 1.0, 1e3);
         let mut sim = build::<D>(&case)?;
-        sim.set_pressure_output(false);
+        sim.set_output_step(false);
         let time = time_steps(&mut sim, 2, (5, 60), 1.0)?;
         println!(
             "   fluid step {n}^{D}: cpu {:.3} ms, wall {:.3} ms",
@@ -143,7 +143,7 @@ pub fn points_scaling(n: usize, factors: &[f64]) -> anyhow::Result<Vec<ScalingRo
             }
         }
         let mut sim = build::<2>(&case)?;
-        sim.set_pressure_output(false);
+        sim.set_output_step(false);
         let points = sim.bodies().iter().map(|b| b.x.len()).sum();
         let time = time_steps(&mut sim, 2, (5, 60), 1.0)?;
         println!(

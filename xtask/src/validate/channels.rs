@@ -64,7 +64,7 @@ pub fn run_poiseuille(_quick: bool, _out: &Path) -> anyhow::Result<Vec<Metric>> 
     if let Some(info) = info {
         metrics.push(Metric::new(
             "max_divergence",
-            info.max_div,
+            info.max_div.unwrap_or(f64::NAN),
             Check::Report,
             "max |D u| after the last step (pressure solve tolerance 1e-10 relative)",
         ));

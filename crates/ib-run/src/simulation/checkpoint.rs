@@ -48,7 +48,8 @@ impl<const D: usize> Simulation<D> {
         e.u64s("stage_counts", &counts);
         let info = self.last_info.map(|i| {
             (
-                [i.max_div, i.max_velocity, i.cfl],
+                // A step that did not measure its divergence stores NaN.
+                [i.max_div.unwrap_or(f64::NAN), i.max_velocity, i.cfl],
                 [
                     u64::from(i.advection_evaluations),
                     u64::from(i.linear_iterations),
@@ -129,7 +130,7 @@ impl<const D: usize> Simulation<D> {
         self.last_info = match info[..] {
             [] => None,
             [max_div, max_velocity, cfl] => Some(StepInfo {
-                max_div,
+                max_div: (!max_div.is_nan()).then_some(max_div),
                 max_velocity,
                 cfl,
                 advection_evaluations: counts[0] as u32,
