@@ -280,6 +280,74 @@
 //! What remains, in order: venous return that balances the aortic drain (sources clear of
 //! the caps, wider or shorter veins); a mitral orifice the grid resolves (the funnel is
 //! stenotic in filling and leaks in systole); then the valves' coaptation.
+//!
+//! ## Wide veins, and the mitral valve that now fails (2026-12-23, session 16)
+//!
+//! Probes to 0.5 s (`ib run` on `heart_left_sinus.ron` with `pulmonary_veins` overrides, one
+//! thread, two runs at a time). Venous return by 0.5 s, and each vein's path resistance
+//! from its source to the atrium over 0.2–0.4 s (the source's pressure, from its law, minus
+//! the LA gauge, over the vein's flow):
+//!
+//! | veins | return by 0.5 s | path resistance per vein |
+//! |---|---|---|
+//! | 4, radius 0.55 cm, length 1.5, source 0.75 below the cap (the case before) | 14.8 mL | 1850–1880 dyn s/cm^5 |
+//! | 4, radius 0.55, length 0.75, source 0.4 below the cap | 13.4 | 1570–2210 |
+//! | 2, radius 0.75 (3 h), length 1.5, source 0.75 below the cap | 27.2 | 260–360 |
+//!
+//! Halving the length changes nothing; widening the veins from 2.2 h to 3 h cuts the
+//! resistance 5–7 times (close to the fourth power of a lumen one h narrower than the vein,
+//! (0.5 / 0.3)^4 = 7.7). The resistance sits where the flow enters the kernel-wide walls, not
+//! along them. Two veins of 0.75 cm (two fit on the roof up to 0.78 cm with its clearances) are
+//! in the shipped case now.
+//!
+//! Three beats of it (`RAYON_NUM_THREADS=1 cargo xtask validate heart`, the machine otherwise
+//! running one or two probes): 50000 steps in 3741 s, **1247 s per beat** (0.075 s per
+//! step), stable (largest velocity 905 cm/s, CFL 0.18), Reynolds number 5108 (65.5 cm/s mean
+//! through the 2.6 cm mitral ring). Per beat (`veins in`, `aortic sink` and the LA pressure
+//! from `diagnostics.csv`):
+//!
+//! | beat | EDV / ESV (EF) | mitral fwd / back | aortic fwd / back | peak LV | aorta | veins in | aortic sink | LA mean (range) |
+//! |---|---|---|---|---|---|---|---|---|
+//! | 1 | 122.1 / 82.2 mL (0.33) | 21.8 / 21.2 mL | 20.7 / 8.7 mL | 154 mmHg | 0–81 mmHg | 27.5 mL | −9.6 mL | 3.8 (−4.9 to 11.9) mmHg |
+//! | 2 | 107.1 / 64.4 (0.40) | 24.7 / 31.7 | 11.7 / 4.8 | 115 | 32–53 | 0.0 | −7.6 | 6.2 (−5.4 to 16.3) |
+//! | 3 | 97.6 / 53.3 (0.45) | 39.1 / 37.8 | 7.6 / 4.1 | 84 | 20–33 | −2.4 | −4.3 | 6.7 (−3.9 to 16.9) |
+//!
+//! Metrics: `ejection_fraction` 0.454 (passes, but read on: of its 44.3 mL stroke 37.8 go
+//! back through the mitral valve and 7.6 out of the aorta), `aortic_regurgitant_fraction`
+//! 0.54 and `mitral_regurgitant_fraction` 1.29 (fail), `volume_bookkeeping_error` 0.018,
+//! `pv_loop_closure` 0.041 and `stroke_work` 4.01e6 erg (pass).
+//!
+//! What this says: the veins now return blood, but only in the first beat. From the second
+//! beat on, the mitral backflow (32–38 mL a beat) fills the atrium from the ventricle; its
+//! pressure peaks at 16–17 mmHg in systole, above the veins' 10 mmHg, so the veins take back
+//! in systole what they give in diastole (net 0.0 and −2.4 mL), and the heart drains through
+//! the Windkessel as before. The mitral valve is what fails now. The VTK snapshots of the run
+//! at 0.25 and 0.35 s (points of the valve in a 0.4 cm slab through its axis, and seen from
+//! the atrium) show the leaflets swung up flat into the ring's plane around an open central
+//! hole about 1 by 0.5 cm, not meeting; meanwhile the ventricle lengthens in systole (its
+//! z-extent from 7.65 to 9.37 cm, the apex 1.66 cm down by 0.35 s) instead of shortening
+//! along its axis as a heart does, and the papillary tips go down with it.
+//!
+//! Mitral probes on this build to 0.45 s (`ib run` with `heart.params` overrides; `back` the
+//! mitral volume backward from 0.16 s, `kick` forward before it):
+//!
+//! | override | back | kick | LV z-extent at its peak |
+//! |---|---|---|---|
+//! | none (the validation's first 0.45 s) | 19.3 mL | 6.9 mL | 9.37 cm |
+//! | `ventricle: (helix_endocardium: 75, helix_epicardium: -75)` | 21.7 | — | 8.91 |
+//! | `mitral_valve: (anterior_length: 2.6, posterior_length: 2.1)` | 16.3 | 7.4 | — |
+//!
+//! More axial fibers shorten the systolic lengthening by a quarter and change the leak by
+//! nothing useful; leaflets 30% longer leak 16% less. The wider funnel of the defaults
+//! (`free_edge_fraction: 0.75`; `ib run` to 1.43 s) fills better and leaks more: beat 1
+//! mitral 32.7 / 27.7 mL, beat 2 25.0 / 47.0 mL (EF 0.49, aortic 11.1 / 4.6 mL). None of
+//! these closes the valve: at 64^3 the ring is 5.2 h in radius and the leaflets' folds cannot
+//! be finer than the kernel.
+//!
+//! What remains, in order: a mitral valve that seals under 100+ mmHg (leaflets that meet over
+//! a coaptation zone a kernel wide, or built closed with an orifice that opens under the
+//! atrial pressure, or a finer grid at the valve), then the aortic cusps' coaptation, then
+//! the three beats again.
 
 mod metrics;
 mod pictures;
