@@ -336,6 +336,7 @@
 //! | none (the validation's first 0.45 s) | 19.3 mL | 6.9 mL | 9.37 cm |
 //! | `ventricle: (helix_endocardium: 75, helix_epicardium: -75)` | 21.7 | — | 8.91 |
 //! | `mitral_valve: (anterior_length: 2.6, posterior_length: 2.1)` | 16.3 | 7.4 | — |
+//! | `mitral_valve: (commissure_length: 1.2, coaptation_depth: 1.2)` | 6.6 | 5.0 | 9.42 |
 //!
 //! More axial fibers shorten the systolic lengthening by a quarter and change the leak by
 //! nothing useful; leaflets 30% longer leak 16% less. The wider funnel of the defaults
@@ -344,10 +345,21 @@
 //! these closes the valve: at 64^3 the ring is 5.2 h in radius and the leaflets' folds cannot
 //! be finer than the kernel.
 //!
-//! What remains, in order: a mitral valve that seals under 100+ mmHg (leaflets that meet over
-//! a coaptation zone a kernel wide, or built closed with an orifice that opens under the
-//! atrial pressure, or a finer grid at the valve), then the aortic cusps' coaptation, then
-//! the three beats again.
+//! The chordae are what matters most. In early systole the ring rises ~0.9 cm against the
+//! papillary tips (the valve's z-range from 5.76–9.51 to 5.87–10.39 cm at 0.25 s), so
+//! chordae whose slack lets the free edge reach 0.6 cm below the ring let it reach the ring's
+//! plane. Holding it 1.2 cm below (`coaptation_depth: 1.2`, with `commissure_length: 1.2`,
+//! which the depth may not exceed) keeps the free edges turned down into a slit about 0.4 cm
+//! wide: 6.6 mL back by 0.45 s instead of 19.3, at most 48 mL/s back at the 0.05 s samples instead of 186. Its
+//! whole first beat (`ib run`, `end_time` 0.9): EDV 120.0 / ESV 90.6 mL (EF 0.25), mitral
+//! 19.0 / 8.3 mL (RF 0.44, against 0.97), aortic 24.2 / 9.3 mL (0.38; net 14.9 mL out
+//! against 12.0), venous return 28.4 mL, 107.8 mL in the ventricle at the beat's end
+//! (against 100.6). It is in the shipped case now; its three beats are the next full run.
+//!
+//! What remains, in order: the three beats of the deeper chordae; a mitral valve that seals
+//! under 100+ mmHg (its RF is still 0.44: leaflets that meet over a coaptation zone a kernel
+//! wide, or a finer grid at the valve); the ventricle's systolic lengthening; then the
+//! aortic cusps' coaptation.
 
 mod metrics;
 mod pictures;
