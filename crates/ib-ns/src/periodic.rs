@@ -279,12 +279,6 @@ impl<const D: usize> PeriodicFftSolver<D> {
         self.pressure
     }
 
-    /// Same as [`FluidSolver::set_divergence_check`]: off, a step skips the divergence of
-    /// `u^{n+1}` (one stencil sweep over the velocity and a reduction).
-    pub fn set_divergence_check(&mut self, on: bool) {
-        self.check_div = on;
-    }
-
     #[track_caller]
     fn check_shapes(&self, state: &FluidState<D>, forcing: &Forcing<'_, D>) {
         let g = &self.grid;

@@ -348,7 +348,7 @@ macro_rules! projection_tests {
                 assert_eq!(a.u, b.u);
                 assert_eq!(a.p, b.p);
                 assert_eq!(a.n_prev, b.n_prev);
-                FluidSolver::set_divergence_check(&mut off, true);
+                off.set_divergence_check(true);
                 let ia = on.step(&mut a, &forcing, 0.01).unwrap();
                 let ib = off.step(&mut b, &forcing, 0.01).unwrap();
                 assert_eq!(ia.max_div, ib.max_div);
