@@ -354,12 +354,84 @@
 //! whole first beat (`ib run`, `end_time` 0.9): EDV 120.0 / ESV 90.6 mL (EF 0.25), mitral
 //! 19.0 / 8.3 mL (RF 0.44, against 0.97), aortic 24.2 / 9.3 mL (0.38; net 14.9 mL out
 //! against 12.0), venous return 28.4 mL, 107.8 mL in the ventricle at the beat's end
-//! (against 100.6). It is in the shipped case now; its three beats are the next full run.
+//! (against 100.6). It is in the shipped case now; its three beats are below (session 17).
 //!
 //! What remains, in order: the three beats of the deeper chordae; a mitral valve that seals
 //! under 100+ mmHg (its RF is still 0.44: leaflets that meet over a coaptation zone a kernel
 //! wide, or a finer grid at the valve); the ventricle's systolic lengthening; then the
 //! aortic cusps' coaptation.
+//!
+//! ## Three beats of the deeper chordae; the ventricle's motion; the slot; the choked veins (2026-12-23, session 17)
+//!
+//! `RAYON_NUM_THREADS=1 cargo xtask validate heart` on the shipped case (deeper chordae),
+//! one or two probes on the other core: 50000 steps in 3502 s, **1167 s per beat** (0.070 s
+//! a step), largest velocity 1144 cm/s at 0.369 s (CFL 0.229: stable, but above the check's
+//! 1000), Reynolds number 2003 (25.7 cm/s peak mean through the ring: the filling is weak).
+//!
+//! | beat | EDV / ESV (EF) | mitral fwd / back | aortic fwd / back | peak LV | aorta | veins in | aortic sink | LA mean (range) |
+//! |---|---|---|---|---|---|---|---|---|
+//! | 1 | 120.0 / 90.6 mL (0.245) | 19.1 / 8.4 mL | 24.2 / 9.3 mL | 157 mmHg | 0–87 mmHg | 28.4 mL | −12.5 mL | 2.9 (−5.4 to 12.0) mmHg |
+//! | 2 | 113.5 / 88.4 (0.221) | 14.8 / 8.0 | 17.8 / 4.9 | 152 | 36–60 | 4.9 | −13.9 | 3.8 (−4.9 to 14.9) |
+//! | 3 | 106.9 / 79.7 (0.255) | 12.8 / 12.6 | 15.1 / 4.5 | 140 | 26–41 | 3.0 | −11.7 | 4.0 (−5.2 to 14.3) |
+//!
+//! Metrics: `ejection_fraction` 0.255, `aortic_regurgitant_fraction` 0.297,
+//! `mitral_regurgitant_fraction` 0.987, `volume_bookkeeping_error` 0.034 (relative to a
+//! stroke of 27.2 mL), `pv_loop_closure` 0.382 and `max_velocity` fail; `stroke_work` 3.82e6
+//! erg passes. Against the chordae for 0.6 (above) the valve lets 8–13 mL a beat back instead
+//! of 21–38 and the net aortic output per beat is 14.9 / 12.9 / 10.6 mL instead of 12.0 /
+//! 6.9 / 3.5 (the aorta holds 26–41 mmHg instead of 20–33), so it is the better pump; the
+//! metrics read worse because less blood comes in (mitral forward 19 → 15 → 13 mL) and the
+//! ejection fraction no longer counts a large backflow. The shipped case keeps it.
+//!
+//! **The ventricle does not lengthen; it is pushed.** Displacements of the ventricle's points
+//! against their built positions (the validation's VTK, read with numpy): with the default
+//! pericardial support (`support_stiffness` 2e5 dyn/cm in all) the whole ventricle goes
+//! down and tilts in systole, by 0.35 s the base's points (top 1 cm) by (−0.83, −1.54) cm in
+//! (x, z) and the apex's (bottom 0.7 cm) by (+0.72, −0.86): the z-extent read as
+//! lengthening (session 16) is this tilt and the base plate's bulge, while the base moves
+//! 0.68 cm *towards* the apex. The push is the aortic column's: the aorta's anchored cap
+//! holds the ventricle's pressure on the aortic ring's area (~150 mmHg on 3.1 cm^2, ~6e5
+//! dyn, an estimate), which the support alone would yield 3 cm to; it acts on the aortic
+//! side, so the ventricle tilts. Ten times the support (probe to 0.45 s,
+//! `support_stiffness: 2.0e6`) holds it: base
+//! (−0.08, −0.28), apex (−0.03, +0.18), a 0.46 cm systolic shortening of the long axis, as
+//! a heart does, at the price of 17.8 mL of aortic ejection by 0.45 s instead of 24.1 (the
+//! tethers hold the epicardium where it was built, so they resist the contraction too). The
+//! flat base plate between the rings bulges up 1.2 cm in systole (a membrane of 1e6 dyn/cm
+//! under 150 mmHg over 2–3 cm).
+//!
+//! **The mitral leak is a slot.** Mitral probes to 0.45 s (`ib run` with `heart.params`
+//! overrides on the shipped case; `back` the mitral backflow after 0.16 s; the shipped case
+//! 6.6 mL):
+//!
+//! | override | back | aortic fwd | peak LV |
+//! |---|---|---|---|
+//! | `mitral_valve: (anterior_length: 2.6, posterior_length: 2.1)` | 7.8 mL | 23.4 mL | 156 mmHg |
+//! | `ventricle: (base_stiffness: 1.0e7)` | 6.8 | 28.9 | 185 |
+//! | `ventricle: (support_stiffness: 2.0e6)` | 6.3 | 17.8 | 162 |
+//! | `ventricle: (support_stiffness: 2.0e6, base_stiffness: 1.0e7)` | 6.7 | 21.0 | 193 |
+//! | `mitral_valve: (commissure_length: 1.5, coaptation_depth: 1.5, anterior_length: 2.4, posterior_length: 2.0)` | 7.6 by 0.36 s (stopped) | — | — |
+//!
+//! None of them moves the leak. In every one the closed valve, seen from the atrium, is a
+//! dome with a slot ~1.6 cm long and 0.3–0.5 cm (1.2–2 h) wide between the free edges, whose
+//! lips turn down only ~0.3–0.4 cm. A force balance (an estimate) says why: the dome's tension (`p R / 2`,
+//! ~1.5e5 dyn/cm for a curvature radius ~1.5 cm at 150 mmHg) pulls each lip away from the
+//! other, and the only force pressing them together is the ventricle's pressure on the lips'
+//! outer faces, `p h_c` per unit length for lips `h_c` deep: they meet only if `h_c > R / 2`,
+//! ~0.75 cm, about twice what these leaflets turn down. Next: chordae to the belly as well as
+//! to the free edge (a flatter dome, deeper lips), or leaflets built with a coaptation zone.
+//!
+//! **The veins are choked, not the atrium.** In diastole the veins give ~0 while the
+//! atrium sits at 4–5 mmHg under their 10 mmHg reservoir. The fluid's VTK (`fluid_*.vti`,
+//! steps 14000, 30000, 46000) shows the veins' lumen at 4.7–5.5 mmHg, like the atrium, but the
+//! kernel-weighted pressure at each source (what its law reads) is 9.9–10.2 mmHg: a local
+//! maximum of 22–43 mmHg a few cells across sits 0.3 cm from the source, on the two veins'
+//! facing walls (0.2 cm apart, closer than a kernel) where they meet the roof and crumple
+//! (vein and atrium points within 0.02–0.15 cm of it). It grows from ~10 mmHg at 0.05 s to
+//! 26–43 from 0.3 s on. The source strength is smooth at step resolution (a run with a row
+//! every step to 0.12 s), so this is not a coupling oscillation: the source sits in a pocket
+//! of crumpled wall whose pressure has risen to the reservoir's. So the heart drains because
+//! the veins cannot deliver after the first beat, whatever the mitral valve does.
 
 mod metrics;
 mod pictures;
