@@ -640,3 +640,49 @@ fn vein_sources_can_sit_deeper_below_the_caps() {
         assert!(err.contains("pulmonary_veins.source_depth"), "{bad}: {err}");
     }
 }
+
+#[test]
+fn belly_chordae_add_a_slack_row_partway_down_each_leaflet() {
+    let base = LeftHeartParams::default();
+    let plain = left_heart(&base).unwrap();
+    let mut p = base;
+    p.mitral_valve.belly_chordae = 0.5;
+    let h = left_heart(&p).unwrap();
+    // The same points; the free edges keep their chordae, in the same order, and a second row
+    // hangs from the same tips.
+    assert_eq!(
+        plain.mitral_valve.structure.points(),
+        h.mitral_valve.structure.points()
+    );
+    let (old, new) = (&plain.mitral_valve.chordae, &h.mitral_valve.chordae);
+    assert_eq!(&new[..old.len()], &old[..]);
+    let belly = &new[old.len()..];
+    assert!(belly.len() > old.len() / 2, "{} belly chordae", belly.len());
+    let x = h.mitral_valve.structure.points();
+    let ring_z = h.landmarks.mitral_ring.center[2];
+    let free_z = old
+        .iter()
+        .map(|&[f, _]| x[f][2])
+        .fold(f64::INFINITY, f64::min);
+    for &[b, tip] in belly {
+        assert!(h.landmarks.papillary_tips.contains(&tip));
+        assert!(old.iter().all(|&[f, _]| f != b), "point {b} held twice");
+        // Halfway down: below the ring, well above the lowest free-edge point.
+        let depth = ring_z - x[b][2];
+        assert!(
+            depth > 0.3 && depth < 0.6 * (ring_z - free_z),
+            "depth {depth}"
+        );
+    }
+    // Slack as built: the valve carries no force, with or without them.
+    let e = |part: &HeartPart| part.structure.energy(part.structure.points(), 0.0);
+    assert_eq!(e(&plain.mitral_valve), 0.0);
+    assert_eq!(e(&h.mitral_valve), 0.0);
+    // Out of range: refused, naming the field.
+    for bad in [-0.1, 0.95, f64::NAN] {
+        let mut q = base;
+        q.mitral_valve.belly_chordae = bad;
+        let err = left_heart(&q).unwrap_err().to_string();
+        assert!(err.contains("mitral_valve.belly_chordae"), "{bad}: {err}");
+    }
+}

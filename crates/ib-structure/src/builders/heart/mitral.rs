@@ -37,7 +37,8 @@ const PAPILLARY_ROOTS: usize = 8;
 /// ```
 ///
 /// Rows are resampled at equal arclength (`0.7 s`) and zipped together; returns the sheet
-/// and the free edge (the last row).
+/// and its rows with their `eta`, from the ring (`top`, `eta = 0`) to the free edge (the last,
+/// `eta = 1`).
 fn leaflet(
     pb: &mut PartBuilder,
     top: &[usize],
@@ -45,7 +46,7 @@ fn leaflet(
     p: &LeftHeartParams,
     mid_length: f64,
     name: &str,
-) -> (SheetBuilder, Vec<usize>) {
+) -> (SheetBuilder, Vec<(f64, Vec<usize>)>) {
     let mv = &p.mitral_valve;
     let g = &lay.mitral;
     let s = lay.s;
@@ -81,23 +82,24 @@ fn leaflet(
     };
     let mut sheet = SheetBuilder::new(name, false, st);
     sheet.mark_row(top, false, Kind::Fiber(1.0));
-    let mut prev = top.to_vec();
+    let mut rows = vec![(0.0, top.to_vec())];
     for k in 1..=rows_k {
         let eta = k as f64 / rows_k as f64;
         let row = pb.extend(resample(|xi| point(xi, eta), ZIP_ROW * s));
         sheet.mark_row(&row, false, Kind::Fiber(1.0));
         // Rows go down: the lower row first, as for every other zipped sheet.
-        sheet.triangles.extend(zip(&row, &prev, &pb.points, false));
-        prev = row;
+        let prev = &rows[rows.len() - 1].1;
+        sheet.triangles.extend(zip(&row, prev, &pb.points, false));
+        rows.push((eta, row));
     }
-    (sheet, prev)
+    (sheet, rows)
 }
 
-/// Where the free-edge point `x` of an open leaflet is once the valve has closed: its column
-/// (the straight segment from the ring point at the same angle, of length `l`) swung about the
-/// ring inwards until the free edge is `depth` below the ring plane, at horizontal distance
+/// Where the point `x` of an open leaflet is once the valve has closed: its column (the
+/// straight segment from the ring point at the same angle to `x`, of length `l`) swung about
+/// the ring inwards until `x` is `depth` below the ring plane, at horizontal distance
 /// `sqrt(l^2 - depth^2)` from the ring (past the axis if that is longer than the radius).
-fn closed_free_edge(x: [f64; 3], center: [f64; 3], radius: f64, depth: f64) -> [f64; 3] {
+fn closed_column_point(x: [f64; 3], center: [f64; 3], radius: f64, depth: f64) -> [f64; 3] {
     let (dx, dy) = (x[0] - center[0], x[1] - center[1]);
     let r = dx.hypot(dy);
     let drop = center[2] - x[2];
@@ -128,7 +130,7 @@ pub(crate) fn mitral_valve(
     let anterior: Vec<usize> = ring[..=c].to_vec();
     let mut posterior: Vec<usize> = ring[c..].to_vec();
     posterior.push(ring[0]);
-    let (sa, free_a) = leaflet(
+    let (sa, rows_a) = leaflet(
         &mut pb,
         &anterior,
         lay,
@@ -136,7 +138,7 @@ pub(crate) fn mitral_valve(
         mv.anterior_length,
         "anterior leaflet",
     );
-    let (sp, free_p) = leaflet(
+    let (sp, rows_p) = leaflet(
         &mut pb,
         &posterior,
         lay,
@@ -147,25 +149,38 @@ pub(crate) fn mitral_valve(
     pb.sheets.push(sa);
     pb.sheets.push(sp);
 
-    // Chordae: every free-edge point to its nearer papillary tip, slack until the free edge
-    // reaches its closed position.
+    // Chordae: every free-edge point (and, with `belly_chordae`, every point of the row that
+    // far down each leaflet) to its nearer papillary tip, slack until the leaflet column
+    // reaches its closed position: a point at `eta` of its column then lies `eta` times the
+    // coaptation depth below the ring.
     let tips = [pb.push(lay.papillary[0]), pb.push(lay.papillary[1])];
-    let free: Vec<usize> = free_a.iter().chain(&free_p).copied().collect();
-    let k = mv.chordae_stiffness / free.len() as f64;
-    for &f in &free {
-        let d = |t: usize| norm(&sub(&pb.points[f], &pb.points[t]));
-        let tip = if d(tips[0]) <= d(tips[1]) {
-            tips[0]
-        } else {
-            tips[1]
-        };
-        let slack = if mv.fiber_law == SpringLaw::Cable {
-            let closed = closed_free_edge(pb.points[f], g.center, g.radius, mv.coaptation_depth);
-            (norm(&sub(&closed, &pb.points[tip])) - d(tip)).max(0.0)
-        } else {
-            0.0 // a spring that pushes must start at rest
-        };
-        pb.chordae.push((f, tip, k, slack));
+    let free = |rows: &[(f64, Vec<usize>)]| rows[rows.len() - 1].clone();
+    let belly = |rows: &[(f64, Vec<usize>)]| {
+        let k = (mv.belly_chordae * (rows.len() - 1) as f64).round() as usize;
+        (mv.belly_chordae > 0.0 && k > 0 && k + 1 < rows.len()).then(|| rows[k].clone())
+    };
+    let mut held = vec![free(&rows_a), free(&rows_p)];
+    held.extend(belly(&rows_a));
+    held.extend(belly(&rows_p));
+    let k = mv.chordae_stiffness
+        / (rows_a[rows_a.len() - 1].1.len() + rows_p[rows_p.len() - 1].1.len()) as f64;
+    for (eta, row) in &held {
+        for &f in row {
+            let d = |t: usize| norm(&sub(&pb.points[f], &pb.points[t]));
+            let tip = if d(tips[0]) <= d(tips[1]) {
+                tips[0]
+            } else {
+                tips[1]
+            };
+            let slack = if mv.fiber_law == SpringLaw::Cable {
+                let depth = eta * mv.coaptation_depth;
+                let closed = closed_column_point(pb.points[f], g.center, g.radius, depth);
+                (norm(&sub(&closed, &pb.points[tip])) - d(tip)).max(0.0)
+            } else {
+                0.0 // a spring that pushes must start at rest
+            };
+            pb.chordae.push((f, tip, k, slack));
+        }
     }
     // Papillary muscles: each tip linked to copies of its nearest endocardial points below
     // the base (the cavity's vertices off the base plate), so the tips move with the wall.
@@ -201,7 +216,7 @@ pub(crate) fn mitral_valve(
 
 #[cfg(test)]
 mod tests {
-    use super::closed_free_edge;
+    use super::closed_column_point;
 
     #[test]
     fn the_closed_free_edge_is_the_column_swung_about_the_ring() {
@@ -211,7 +226,7 @@ mod tests {
         let x = [c[0] + 1.1 * a.cos(), c[1] + 1.1 * a.sin(), c[2] - 2.0];
         let l = 0.2f64.hypot(2.0);
         let ring = [c[0] + radius * a.cos(), c[1] + radius * a.sin(), c[2]];
-        let y = closed_free_edge(x, c, radius, 0.5);
+        let y = closed_column_point(x, c, radius, 0.5);
         let d: Vec<f64> = (0..3).map(|k| y[k] - ring[k]).collect();
         assert!(((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - l).abs() < 1e-12);
         assert!((y[2] - (c[2] - 0.5)).abs() < 1e-15);

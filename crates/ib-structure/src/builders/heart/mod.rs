@@ -51,7 +51,10 @@
 //!   follow the wall as it contracts. The chordae (cables) are slack while the valve is open:
 //!   each one's rest length is its length once its leaflet column, swung about the ring like a
 //!   hinge, has its free edge `coaptation_depth` below the ring plane, so they hold the closed
-//!   leaflets there, against prolapse into the atrium.
+//!   leaflets there, against prolapse into the atrium. With `belly_chordae > 0` a second row
+//!   of chordae holds each leaflet that fraction of the way down (slack in the same way,
+//!   taut once the swung column puts the row `belly_chordae * coaptation_depth` below the
+//!   ring), against the belly's ballooning.
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by

@@ -171,6 +171,14 @@ pub struct MitralValveParams {
     /// initial length if that is longer): slack while the valve opens and closes, taut
     /// against prolapse into the atrium.
     pub coaptation_depth: f64,
+    /// Where a second row of chordae (the "strut" chordae of the leaflets' bellies) holds each
+    /// leaflet, as a fraction of the way from the ring to the free edge, in `[0, 0.9]`; 0 (the
+    /// default): none. Each of these chordae has the free-edge chordae's stiffness per chorda
+    /// (`chordae_stiffness` over their number) and is slack until its leaflet column has
+    /// swung shut as the free edge's does (the point is then `belly_chordae *
+    /// coaptation_depth` below the ring plane), so it holds the belly against ballooning into
+    /// the atrium.
+    pub belly_chordae: f64,
     /// Total stiffness of the links that carry each papillary tip on the ventricular wall
     /// (the papillary muscle: links from the tip to its nearest endocardial points), dyn/cm.
     pub papillary_stiffness: f64,
@@ -385,6 +393,7 @@ impl Default for LeftHeartParams {
                 cross_stiffness: 5.0e5,
                 chordae_stiffness: 6.0e6,
                 coaptation_depth: 0.6,
+                belly_chordae: 0.0,
                 papillary_stiffness: 1.0e7,
                 fiber_law: SpringLaw::Cable,
             },

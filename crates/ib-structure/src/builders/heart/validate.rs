@@ -206,6 +206,7 @@ impl LeftHeartParams {
                 m.commissure_length
             ),
         )?;
+        within("mitral_valve.belly_chordae", m.belly_chordae, 0.0, 0.9)?;
         positive("mitral_valve.papillary_stiffness", m.papillary_stiffness)?;
 
         let av = &self.aortic_valve;
