@@ -411,6 +411,7 @@
 //! | `ventricle: (support_stiffness: 2.0e6)` | 6.3 | 17.8 | 162 |
 //! | `ventricle: (support_stiffness: 2.0e6, base_stiffness: 1.0e7)` | 6.7 | 21.0 | 193 |
 //! | `mitral_valve: (commissure_length: 1.5, coaptation_depth: 1.5, anterior_length: 2.4, posterior_length: 2.0)` | 7.6 by 0.36 s (stopped) | — | — |
+//! | `mitral_valve: (belly_chordae: 0.5)` (a second row of chordae halfway down each leaflet, new) | 6.4 | 24.2 | 158 |
 //!
 //! None of them moves the leak. In every one the closed valve, seen from the atrium, is a
 //! dome with a slot ~1.6 cm long and 0.3–0.5 cm (1.2–2 h) wide between the free edges, whose
@@ -418,20 +419,30 @@
 //! ~1.5e5 dyn/cm for a curvature radius ~1.5 cm at 150 mmHg) pulls each lip away from the
 //! other, and the only force pressing them together is the ventricle's pressure on the lips'
 //! outer faces, `p h_c` per unit length for lips `h_c` deep: they meet only if `h_c > R / 2`,
-//! ~0.75 cm, about twice what these leaflets turn down. Next: chordae to the belly as well as
-//! to the free edge (a flatter dome, deeper lips), or leaflets built with a coaptation zone.
+//! ~0.75 cm, about twice what these leaflets turn down. Chordae to the belly as well as to
+//! the free edge (`belly_chordae`, built for this) leave the dome and the slot as they were
+//! (the VTK at 0.25–0.4 s). Next: leaflets built with a coaptation zone (lips ~0.75 cm deep,
+//! meeting as built), or a finer grid at the valve.
 //!
-//! **The veins are choked, not the atrium.** In diastole the veins give ~0 while the
-//! atrium sits at 4–5 mmHg under their 10 mmHg reservoir. The fluid's VTK (`fluid_*.vti`,
-//! steps 14000, 30000, 46000) shows the veins' lumen at 4.7–5.5 mmHg, like the atrium, but the
-//! kernel-weighted pressure at each source (what its law reads) is 9.9–10.2 mmHg: a local
-//! maximum of 22–43 mmHg a few cells across sits 0.3 cm from the source, on the two veins'
-//! facing walls (0.2 cm apart, closer than a kernel) where they meet the roof and crumple
-//! (vein and atrium points within 0.02–0.15 cm of it). It grows from ~10 mmHg at 0.05 s to
-//! 26–43 from 0.3 s on. The source strength is smooth at step resolution (a run with a row
-//! every step to 0.12 s), so this is not a coupling oscillation: the source sits in a pocket
-//! of crumpled wall whose pressure has risen to the reservoir's. So the heart drains because
-//! the veins cannot deliver after the first beat, whatever the mitral valve does.
+//! **The veins are choked at their sources, not at the atrium.** In diastole the veins give ~0
+//! (−9 to +6 mL/s from 0.65 s on, 0.05 s samples of beat 1) while the atrium sits at 4–5 mmHg
+//! under their 10 mmHg reservoir. The fluid's VTK (`fluid_*.vti`, steps 14000, 30000, 46000)
+//! shows the veins' lumen at 4.7–5.5 mmHg away from the sources, like the atrium, but the
+//! kernel-weighted pressure at each source (what its law reads) is 9.9–10.2 mmHg: the pressure
+//! rises over ~1 cm around each source, and from 0.3 s on a local maximum of 22–43 mmHg sits
+//! 0.3 cm from it on the two veins' facing walls (0.2 cm apart, closer than a kernel), which
+//! crumple where they meet the roof (vein and atrium points within 0.02–0.15 cm of it). The
+//! source strength is smooth at step resolution (a run with a row every step to 0.12 s), so
+//! this is not a coupling oscillation. Veins 10 times stiffer (`pulmonary_veins:
+//! (fiber_stiffness: 2.0e6, cross_stiffness: 1.0e6)`, `ib run` of the first beat) keep their
+//! walls straight and deliver 12–33 mL/s from 0.65 s on, 31.6 mL by 0.9 s against 27.7, but
+//! their sources still read 9.5–9.8 mmHg: what remains is the source's own near field in a vein
+//! 3 h wide, 4–5 mmHg at ~15 mL/s, some 350–450 dyn s/cm^5 per vein against the law's 40 (near
+//! the path resistances measured in session 16). Longer veins (`length: 2.5`, the source 1.25
+//! below the cap) return less (26.6 mL). So the heart drains because the veins can barely
+//! deliver after the first beat, whatever the mitral valve does; a source law that reads the
+//! lumen's pressure (a gauge away from the source) instead of the kernel-weighted pressure at
+//! the source is the next thing to try.
 
 mod metrics;
 mod pictures;
