@@ -410,7 +410,7 @@
 //! | `ventricle: (base_stiffness: 1.0e7)` | 6.8 | 28.9 | 185 |
 //! | `ventricle: (support_stiffness: 2.0e6)` | 6.3 | 17.8 | 162 |
 //! | `ventricle: (support_stiffness: 2.0e6, base_stiffness: 1.0e7)` | 6.7 | 21.0 | 193 |
-//! | `mitral_valve: (commissure_length: 1.5, coaptation_depth: 1.5, anterior_length: 2.4, posterior_length: 2.0)` | 7.6 by 0.36 s (stopped) | — | — |
+//! | `mitral_valve: (commissure_length: 1.5, coaptation_depth: 1.5, anterior_length: 2.4, posterior_length: 2.0)` | 7.6 by 0.36 s (stopped; the shipped case has its 6.6 by then) | — | — |
 //! | `mitral_valve: (belly_chordae: 0.5)` (a second row of chordae halfway down each leaflet, new) | 6.4 | 24.2 | 158 |
 //!
 //! None of them moves the leak. In every one the closed valve, seen from the atrium, is a
