@@ -678,6 +678,11 @@ fn belly_chordae_add_a_slack_row_partway_down_each_leaflet() {
     let e = |part: &HeartPart| part.structure.energy(part.structure.points(), 0.0);
     assert_eq!(e(&plain.mitral_valve), 0.0);
     assert_eq!(e(&h.mitral_valve), 0.0);
+    // A fraction nearer the ring than the first row still gets a row (the first).
+    let mut near = base;
+    near.mitral_valve.belly_chordae = 0.01;
+    let n = left_heart(&near).unwrap().mitral_valve.chordae.len();
+    assert!(n > old.len(), "{n} chordae with belly_chordae 0.01");
     // Out of range: refused, naming the field.
     for bad in [-0.1, 0.95, f64::NAN] {
         let mut q = base;

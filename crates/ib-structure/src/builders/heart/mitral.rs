@@ -154,17 +154,17 @@ pub(crate) fn mitral_valve(
     // reaches its closed position: a point at `eta` of its column then lies `eta` times the
     // coaptation depth below the ring.
     let tips = [pb.push(lay.papillary[0]), pb.push(lay.papillary[1])];
-    let free = |rows: &[(f64, Vec<usize>)]| rows[rows.len() - 1].clone();
-    let belly = |rows: &[(f64, Vec<usize>)]| {
-        let k = (mv.belly_chordae * (rows.len() - 1) as f64).round() as usize;
-        (mv.belly_chordae > 0.0 && k > 0 && k + 1 < rows.len()).then(|| rows[k].clone())
+    let last = |rows: &[(f64, Vec<usize>)]| rows.len() - 1;
+    // The row nearest `belly_chordae` of the way down, never the ring's or the free edge's.
+    let belly = |n: usize| {
+        let k = (mv.belly_chordae * n as f64).round() as usize;
+        (mv.belly_chordae > 0.0 && n >= 2).then(|| k.clamp(1, n - 1))
     };
-    let mut held = vec![free(&rows_a), free(&rows_p)];
-    held.extend(belly(&rows_a));
-    held.extend(belly(&rows_p));
-    let k = mv.chordae_stiffness
-        / (rows_a[rows_a.len() - 1].1.len() + rows_p[rows_p.len() - 1].1.len()) as f64;
-    for (eta, row) in &held {
+    let mut held = vec![&rows_a[last(&rows_a)], &rows_p[last(&rows_p)]];
+    held.extend(belly(last(&rows_a)).map(|k| &rows_a[k]));
+    held.extend(belly(last(&rows_p)).map(|k| &rows_p[k]));
+    let k = mv.chordae_stiffness / (held[0].1.len() + held[1].1.len()) as f64;
+    for (eta, row) in held {
         for &f in row {
             let d = |t: usize| norm(&sub(&pb.points[f], &pb.points[t]));
             let tip = if d(tips[0]) <= d(tips[1]) {

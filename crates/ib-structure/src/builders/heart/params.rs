@@ -175,9 +175,10 @@ pub struct MitralValveParams {
     /// leaflet, as a fraction of the way from the ring to the free edge, in `[0, 0.9]`; 0 (the
     /// default): none. Each of these chordae has the free-edge chordae's stiffness per chorda
     /// (`chordae_stiffness` over their number) and is slack until its leaflet column has
-    /// swung shut as the free edge's does (the point is then `belly_chordae *
-    /// coaptation_depth` below the ring plane), so it holds the belly against ballooning into
-    /// the atrium.
+    /// swung shut as the free edge's does (the point is then `eta * coaptation_depth` below
+    /// the ring plane, `eta` its row's fraction: the row nearest `belly_chordae`, strictly
+    /// between the ring and the free edge), so it holds the belly against ballooning into the
+    /// atrium.
     pub belly_chordae: f64,
     /// Total stiffness of the links that carry each papillary tip on the ventricular wall
     /// (the papillary muscle: links from the tip to its nearest endocardial points), dyn/cm.
