@@ -443,6 +443,97 @@
 //! deliver after the first beat, whatever the mitral valve does; a source law that reads the
 //! lumen's pressure (a gauge away from the source) instead of the kernel-weighted pressure at
 //! the source is the next thing to try.
+//!
+//! ## Wide stiff veins and the default mitral funnel (2026-12-24, session 18)
+//!
+//! **The veins' choke is the walls' kernel zone, not the source.** Along the axis of a vein
+//! of the stiff-vein probe above (`pulmonary_veins: (fiber_stiffness: 2.0e6, cross_stiffness:
+//! 1.0e6)`, its fluid VTK at 0.7 and 0.8 s, trilinear samples every 0.25 cm from the cap) the
+//! pressure is 9–10 mmHg from the cap down to the source (0.75 cm) and falls to the atrium's
+//! 5.5 over the next 0.75 cm, the vein's lower half, where it meets the atrium; the walls stay
+//! round (smallest radius 0.63–0.76 cm at every row, VTK every 0.1 s) and nothing stands in the lumen. At 0.7 s the
+//! flow leaves as a jet of 60–70 cm/s on the axis while each vein carries ~10 mL/s: an
+//! effective core of ~0.15 cm^2 of the 1.77 built, and `rho w^2` (4500 dyn/cm^2) accounts
+//! for most of the 5300 dyn/cm^2 lost. Fluid within a kernel's reach (2 h) of a wall moves
+//! with it, so a vein of radius 3 h passes its flow through a core of radius ~1 h, as the
+//! mitral funnel and the aortic cusps do (above). The earlier reading (the source's own near
+//! field) was wrong.
+//!
+//! Probes (`ib run` on the case with `heart.params` overrides, `end_time` 0.9 or 1.7, one
+//! thread each, two at a time). *Path* is the median over 0.55–0.83 s of `(P - R Q - p_la) /
+//! Q` per vein (`Q` > 2 mL/s; the law's `P - R Q` is what its source reads), from the
+//! diagnostics:
+//!
+//! | veins | atrium | mitral `free_edge_fraction` | veins in by 0.833 s | path, dyn s/cm^5 | LV at 0.833 s | LA at 0.833 s (its pressure) |
+//! |---|---|---|---|---|---|---|
+//! | radius 0.75 (the case; the three-beat run above) | radius 2.1, roof 1.75 | 0.55 | 28.4 mL | 407 | 107.8 mL | 52.0 mL (4.2 mmHg) |
+//! | 0.75, 10x stiffer | 2.1, 1.75 | 0.55 | 31.2 | 590 | 108.0 | 55.5 (6.0) |
+//! | 1.0 | 2.4, 2.25 | 0.55 | 66.9 | 425 | 109.2 | 100.0 (6.8) |
+//! | 1.0, 10x stiffer | 2.4, 2.25 | 0.55 | 79.4 | 62 | 111.1 | 107.4 (8.3) |
+//! | 1.0, 10x stiffer | 2.4, 2.25 | 0.65 | 81.1 | 62 | 115.4 | 104.4 (8.1) |
+//! | 1.0, 10x stiffer | 2.4, 2.25 | 0.75 (the default) | 82.5 | 62 | 120.1 | 101.0 (7.9) |
+//!
+//! Wide veins need the stiff walls (the soft ones lose most of the gain); wide stiff veins cut
+//! the path ~7 times and return three times as much. The atrium then fills to 100–107 mL and
+//! sits at ~8 mmHg through diastole while the ventricle, at ~0 mmHg, fills at only 25–40
+//! mL/s: the narrowed mitral funnel (0.55) is the next choke. Its orifice, ~1.3 cm between the
+//! free edges (5 h), carries a jet of 110–130 cm/s (the VTK at 0.7 s, at the free edges' level) with a net 24–36 mL/s through horizontal
+//! planes there: an effective orifice of
+//! ~0.2–0.3 cm^2, a severe stenosis, `rho w^2 / 2` ~ 6 mmHg of the 8 across it. Over two
+//! beats (`end_time` 1.7):
+//!
+//! | build | beat | EDV / ESV (EF) | aortic fwd / back | mitral fwd / back | peak LV | aorta |
+//! |---|---|---|---|---|---|---|
+//! | the case before (three-beat run above) | 1 | 120.0 / 90.6 mL (0.245) | 24.2 / 9.3 mL | 19.1 / 8.4 mL | 157 mmHg | 6–87 |
+//! | | 2 | 113.5 / 88.4 (0.221) | 17.8 / 4.9 | 14.8 / 8.0 | 152 | 36–60 |
+//! | wide stiff veins, mitral 0.65 | 1 | 121.0 / 91.1 (0.247) | 23.8 / 9.6 | 26.9 / 7.8 | 158 | 6–84 |
+//! | | 2 | 122.3 / 93.8 (0.233) | 21.3 / 5.8 | 21.3 / 8.0 | 164 | 37–59 |
+//! | wide stiff veins, mitral 0.75 | 1 | 121.6 / 91.2 (0.250) | 24.1 / 9.8 | 32.1 / 8.2 | 158 | 6–87 |
+//! | | 2 | 127.8 / 92.3 (0.278) | 23.0 / 6.0 | 25.0 / 12.8 | 168 | 38–60 |
+//!
+//! The last is `cases/heart_left_sinus.ron` now: the heart no longer drains (EDV 121.6 →
+//! 127.8 mL against 120.0 → 113.5) and puts out 17.0 mL net in the second beat against 12.9.
+//! The wider funnel leaks more in systole (12.8 mL against 8.0), as its narrowing was meant
+//! to prevent, but the narrowed one's regurgitant fraction was 0.54 already. The atrium holds
+//! ~100 mL (a dilated one; 40–60 mL in a healthy adult) because it fills at 8 mmHg against
+//! a mitral orifice that still passes far less than a resolved one would.
+//!
+//! **The aortic cusps do not open past their build.** In the same probes the smallest
+//! distance of the cusps' points from the ring's axis is 0.45 cm as built and 0.45, 0.40
+//! and 0.33 cm at 0.3, 0.4 and 0.5 s: in systole the orifice stays the built one, 0.45 of
+//! the ring radius (1.8 h), and the ventricle peaks at 157–168 mmHg against an aorta at 84–87 (beat 1) and
+//! 59–60 (beat 2): most of the ventricle's pressure goes into the jet.
+//! Cusps built open to 0.6 of the ring radius instead (`aortic_valve: (open_radius: 0.6)` on
+//! the new case, `ib run` of the first beat) are drawn in to 0.48 cm at 0.3 s and 0.46 at
+//! 0.4 s, the orifice of the 0.45 build; the ventricle peaks at 160 mmHg against an aorta at
+//! 81, and the valve ejects 25.5 mL forward but lets 14.0 back (RF 0.55, against 24.1 / 9.8).
+//! Whatever the build, the cusps in systole leave the same ~0.45 cm orifice (1.8 h); at this
+//! grid the stenosis is the kernel's, as the mitral funnel's and the veins' chokes are.
+//!
+//! **Three beats of the new case** (`RAYON_NUM_THREADS=1 cargo xtask validate heart`, a
+//! `.ci/run`, then a probe, on the other core): 50000 steps in 3774 s, 1258 s per
+//! beat (0.075 s a step, 59959 points), the largest velocity 915 cm/s (CFL 0.183; the check's
+//! 1000 passes now, 1144 before), Reynolds number 3480 (peak mean mitral velocity 44.6 cm/s
+//! over the 2.6 cm ring):
+//!
+//! | beat | EDV / ESV (EF) | mitral fwd / back | aortic fwd / back | peak LV | aorta | veins in | LA mean (volume) |
+//! |---|---|---|---|---|---|---|---|
+//! | 1 | 121.6 / 91.2 mL (0.250) | 32.1 / 8.2 mL | 24.1 / 9.8 mL | 158 mmHg | 0–87 | 82.5 mL | 4.9 mmHg (45–109 mL) |
+//! | 2 | 127.8 / 92.3 (0.278) | 25.0 / 12.8 | 23.0 / 6.0 | 168 | 38–60 | 27.0 | 7.7 (85–129) |
+//! | 3 | 123.2 / 80.3 (0.348) | 22.2 / 25.6 | 17.5 / 5.6 | 150 | 27–47 | 3.4 | 8.2 (100–136) |
+//!
+//! Metrics: `ejection_fraction` 0.348, `aortic_regurgitant_fraction` 0.322,
+//! `mitral_regurgitant_fraction` 1.157, `volume_bookkeeping_error` 0.067, `pv_loop_closure`
+//! 0.355: fail; `max_velocity` 915 cm/s and `stroke_work` 6.75e6 erg (0.675 J, against
+//! 0.382): pass. Against the three beats of the case before (above): the ventricle keeps its
+//! volume (EDV 121.6 / 127.8 / 123.2 mL against 120.0 / 113.5 / 106.9), the net aortic output
+//! is 14.3 / 17.0 / 11.9 mL a beat (14.9 / 12.9 / 10.6) and the ejection fraction 0.25 / 0.28 /
+//! 0.35 (0.25 / 0.22 / 0.26), but the wider mitral funnel leaks more (25.6 mL back in the third
+//! beat, more than came in). The veins now fill the atrium in the first beat (82.5 mL); from
+//! the second on the atrium, dilated to 100–136 mL and filled from both sides, sits at ~8 mmHg,
+//! within 2 mmHg of the reservoir, and the veins give little (27.0, then 3.4 mL). What is left
+//! is the valves: at 64^3 the mitral funnel either passes a kernel-wide jet (narrowed) or
+//! leaks back (wide), and the aortic orifice stays ~1.8 h in systole, whatever the build.
 
 mod metrics;
 mod pictures;
