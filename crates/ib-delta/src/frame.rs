@@ -1,5 +1,6 @@
 //! What the point loops need to know about the grid, gathered once per call.
 
+use crate::block::{AxisBlock, LANES, lane};
 use crate::clearance::Geometry;
 use crate::kernel::Kernel;
 use crate::stencil::AxisStencil;
@@ -30,9 +31,7 @@ impl<const D: usize> ScalarFrame<D> {
         }
     }
 
-    /// The stencil of the point `x`, at the coordinates of `Grid::grid_coordinate` (up to
-    /// rounding: the division by `h` is a multiplication by `1/h`). On a bounded axis the
-    /// point must have passed [`Geometry::assert_clear`].
+    /// The stencil of the point `x` (see [`ScalarFrame::stencils`]).
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> [AxisStencil<W>; D] {
         let mut c = [0.0; D];
@@ -40,7 +39,36 @@ impl<const D: usize> ScalarFrame<D> {
             c[e] = self.geo.coordinate(x, e) - self.shift[e];
         }
         let (i0, w) = K::weights_lanes(c);
-        std::array::from_fn(|e| AxisStencil::from_weights(i0[e], w[e], self.shape[e]))
+        let mut st = [AxisStencil::EMPTY; D];
+        for e in 0..D {
+            let mut we = [0.0; W];
+            for j in 0..W {
+                we[j] = w[j][e];
+            }
+            st[e] = AxisStencil::from_weights(i0[e], we, self.shape[e]);
+        }
+        st
+    }
+
+    /// The stencils of a block of [`LANES`] points, at the coordinates of
+    /// `Grid::grid_coordinate` (up to rounding: the division by `h` is a multiplication by
+    /// `1/h`). On a bounded axis the points must have passed [`Geometry::assert_clear`].
+    #[inline(always)]
+    pub fn stencils<K: Kernel<W>, const W: usize>(
+        &self,
+        x: &[[f64; D]; LANES],
+    ) -> [AxisBlock<W>; D] {
+        // Loops rather than `std::array::from_fn` here and below: that one, on arrays this
+        // large, was left as calls (compiled for the baseline) and copies.
+        let mut axes = [AxisBlock::EMPTY; D];
+        for e in 0..D {
+            let mut c = [0.0; LANES];
+            for l in 0..LANES {
+                c[l] = self.geo.coordinate(&x[l], e) - self.shift[e];
+            }
+            axes[e] = AxisBlock::new::<K>(c, self.shape[e]);
+        }
+        axes
     }
 }
 
@@ -69,6 +97,23 @@ pub(crate) struct VectorFrame<const D: usize> {
 pub(crate) struct VectorStencil<const W: usize, const D: usize> {
     normal: [AxisStencil<W>; D],
     tangential: [AxisStencil<W>; D],
+}
+
+/// The two stencils of a block of [`LANES`] points along every axis.
+pub(crate) struct VectorBlock<const W: usize, const D: usize> {
+    normal: [AxisBlock<W>; D],
+    tangential: [AxisBlock<W>; D],
+}
+
+impl<const W: usize, const D: usize> VectorBlock<W, D> {
+    /// The stencils of point `l` of the block.
+    #[inline(always)]
+    pub fn lane(&self, l: usize) -> VectorStencil<W, D> {
+        VectorStencil {
+            normal: lane(&self.normal, l),
+            tangential: lane(&self.tangential, l),
+        }
+    }
 }
 
 impl<const W: usize, const D: usize> VectorStencil<W, D> {
@@ -121,9 +166,7 @@ impl<const D: usize> VectorFrame<D> {
         }
     }
 
-    /// The stencils of the point `x`, at the coordinates of `Grid::grid_coordinate` (up to
-    /// rounding: the division by `h` is a multiplication by `1/h`). On a bounded axis the
-    /// point must have passed [`Geometry::assert_clear`].
+    /// The stencils of the point `x` (see [`VectorFrame::stencils`]).
     #[inline(always)]
     pub fn stencil<K: Kernel<W>, const W: usize>(&self, x: &[f64; D]) -> VectorStencil<W, D> {
         // Lanes 0..D the normal stencils, D..2D the tangential ones, computed in one call
@@ -148,12 +191,38 @@ impl<const D: usize> VectorFrame<D> {
             }),
         }
     }
+
+    /// The stencils of a block of [`LANES`] points, at the coordinates of
+    /// `Grid::grid_coordinate` (up to rounding: the division by `h` is a multiplication by
+    /// `1/h`). On a bounded axis the points must have passed [`Geometry::assert_clear`].
+    #[inline(always)]
+    pub fn stencils<K: Kernel<W>, const W: usize>(
+        &self,
+        x: &[[f64; D]; LANES],
+    ) -> VectorBlock<W, D> {
+        let mut block = VectorBlock {
+            normal: [AxisBlock::EMPTY; D],
+            tangential: [AxisBlock::EMPTY; D],
+        };
+        for e in 0..D {
+            let (mut cn, mut ct) = ([0.0; LANES], [0.0; LANES]);
+            for l in 0..LANES {
+                let g = self.geo.coordinate(&x[l], e);
+                cn[l] = g - self.normal_shift[e];
+                ct[l] = g - self.tangential_shift[e];
+            }
+            block.normal[e] = AxisBlock::new::<K>(cn, self.normal_n[e]);
+            block.tangential[e] = AxisBlock::new::<K>(ct, self.tangential_n[e]);
+        }
+        block
+    }
 }
 
 /// Lanes of [`VectorFrame::stencil`]: two per axis, for up to three axes.
 const MAX_LANES: usize = 6;
 
-/// [`Kernel::weights_lanes`] of the first `L` of the lanes `c`; the others are left zero.
+/// [`Kernel::weights_lanes`] of the first `L` of the lanes `c`, by coordinate; the others are
+/// left zero.
 #[inline(always)]
 fn lanes<K: Kernel<W>, const W: usize, const L: usize>(
     c: &[f64; MAX_LANES],
@@ -162,6 +231,10 @@ fn lanes<K: Kernel<W>, const W: usize, const L: usize>(
     let mut i0 = [0; MAX_LANES];
     let mut ws = [[0.0; W]; MAX_LANES];
     i0[..L].copy_from_slice(&i);
-    ws[..L].copy_from_slice(&w);
+    for l in 0..L {
+        for j in 0..W {
+            ws[l][j] = w[j][l];
+        }
+    }
     (i0, ws)
 }

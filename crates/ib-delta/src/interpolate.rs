@@ -5,9 +5,12 @@
 //! computes it, so the result is bit-identical for any number of threads and to the serial
 //! loop. The tasks run the loop with the instruction set choice of the calling thread
 //! ([`Isa`]). In 3D, scattered points are visited in tile order ([`crate::bins`]), each
-//! value written back to its own point: the same sums, the same bits.
+//! value written back to its own point: the same sums, the same bits. Within a chunk the
+//! points go in blocks of eight whose stencils are computed together ([`crate::block`]), each
+//! value again the same bits as the point's alone.
 
 use crate::bins::with_outputs;
+use crate::block::{blocks, each_lane, lane};
 use crate::clearance::Geometry;
 use crate::frame::{ScalarFrame, VectorFrame, VectorStencil};
 use crate::kernel::Kernel;
@@ -138,21 +141,25 @@ fn interpolate_vector_points<K: Kernel<W>, const W: usize, const D: usize>(
     x: &[[f64; D]],
     out: &mut [[f64; D]],
 ) {
-    for (xk, ok) in x.iter().zip(out.iter_mut()) {
-        let st = frame.stencil::<K, W>(xk);
-        // One call per component with a constant `d` (see `VectorStencil::component`).
-        match D {
-            2 => {
-                ok[0] = gather_component(frame, &st, comps, 0);
-                ok[1] = gather_component(frame, &st, comps, 1);
+    for (k, block, count) in blocks(x) {
+        let st = frame.stencils::<K, W>(&block);
+        let out = &mut out[k..][..count];
+        each_lane!(count, |l| {
+            let (st, ok) = (&st.lane(l), &mut out[l]);
+            // One call per component with a constant `d` (see `VectorStencil::component`).
+            match D {
+                2 => {
+                    ok[0] = gather_component(frame, st, comps, 0);
+                    ok[1] = gather_component(frame, st, comps, 1);
+                }
+                3 => {
+                    ok[0] = gather_component(frame, st, comps, 0);
+                    ok[1] = gather_component(frame, st, comps, 1);
+                    ok[2] = gather_component(frame, st, comps, 2);
+                }
+                _ => (0..D).for_each(|d| ok[d] = gather_component(frame, st, comps, d)),
             }
-            3 => {
-                ok[0] = gather_component(frame, &st, comps, 0);
-                ok[1] = gather_component(frame, &st, comps, 1);
-                ok[2] = gather_component(frame, &st, comps, 2);
-            }
-            _ => (0..D).for_each(|d| ok[d] = gather_component(frame, &st, comps, d)),
-        }
+        });
     }
 }
 
@@ -287,9 +294,12 @@ impl<K: Kernel<W>, const W: usize, const D: usize> Op for InterpolateScalar<'_, 
             out,
             ..
         } = self;
-        for (xk, ok) in x.iter().zip(out.iter_mut()) {
-            let st = frame.stencil::<K, W>(xk);
-            *ok = gather(data, &frame.shape, st.each_ref());
+        for (k, block, count) in blocks(x) {
+            let st = frame.stencils::<K, W>(&block);
+            let out = &mut out[k..][..count];
+            each_lane!(count, |l| {
+                out[l] = gather(data, &frame.shape, lane(&st, l).each_ref());
+            });
         }
     }
 }

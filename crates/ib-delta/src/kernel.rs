@@ -24,18 +24,27 @@ pub trait Kernel<const W: usize>: Copy + Default + Send + Sync + 'static {
     /// are unaffected.
     fn weights(x: f64) -> (i64, [f64; W]);
 
-    /// [`Kernel::weights`] of `L` coordinates at once, bit-identical to `L` separate calls.
+    /// [`Kernel::weights`] of `L` coordinates at once, bit-identical to `L` separate calls,
+    /// with the weights **by lane**: `w[j][l]` is weight `j` of coordinate `l`.
     ///
-    /// The spreading loops ask for all the stencils of a point in one call (four in 2D, six in
-    /// 3D: the normal and the tangential stagger per axis). The provided method loops over
+    /// The interpolations ask for the stencils of a block of eight points along one axis in
+    /// one call, the spreads for all the stencils of one point (four in 2D, six in 3D: the
+    /// normal and the tangential stagger per axis). The provided method loops over
     /// [`Kernel::weights`]; kernels override it with loops over the lanes that the compiler
-    /// turns into vector instructions (one vector square root for all stencils).
+    /// turns into vector instructions (one vector square root for all the lanes). The layout
+    /// by lane is what lets those loops vectorize: each weight is a contiguous array of lanes
+    /// (with the weights by coordinate, `[[f64; W]; L]`, a 2D scalar IB4 interpolation loop
+    /// in blocks of eight points ran at 82 against 118 M points/s).
     #[inline(always)]
-    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; W]; L]) {
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; L]; W]) {
         let mut i0 = [0; L];
-        let mut w = [[0.0; W]; L];
+        let mut w = [[0.0; L]; W];
         for l in 0..L {
-            (i0[l], w[l]) = Self::weights(x[l]);
+            let (i, wl) = Self::weights(x[l]);
+            i0[l] = i;
+            for j in 0..W {
+                w[j][l] = wl[j];
+            }
         }
         (i0, w)
     }

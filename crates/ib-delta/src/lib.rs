@@ -155,6 +155,7 @@
 #![forbid(unsafe_code)]
 
 mod bins;
+mod block;
 mod clearance;
 mod error;
 mod frame;

@@ -47,6 +47,13 @@ pub(crate) struct AxisStencil<const W: usize> {
 }
 
 impl<const W: usize> AxisStencil<W> {
+    /// A placeholder (start 0, weights zero), overwritten before use.
+    pub const EMPTY: Self = Self {
+        start: 0,
+        w: [0.0; W],
+        wraps: false,
+    };
+
     /// The stencil of a point whose support along an axis of `n` entries starts at `i0` with
     /// weights `w` ([`crate::Kernel::weights`] of the point's grid coordinate relative to index 0 of
     /// its location), the first index wrapped into `0..n`.

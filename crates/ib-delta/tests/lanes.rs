@@ -28,35 +28,30 @@ fn coordinates() -> Vec<f64> {
     xs
 }
 
-fn check<K: Kernel<W>, const W: usize>() {
-    let xs = coordinates();
-    for chunk in xs.chunks_exact(6) {
-        let x4: [f64; 4] = std::array::from_fn(|l| chunk[l]);
-        let x6: [f64; 6] = std::array::from_fn(|l| chunk[l]);
-        let (i4, w4) = K::weights_lanes(x4);
-        let (i6, w6) = K::weights_lanes(x6);
-        for l in 0..6 {
-            let (i, w) = K::weights(chunk[l]);
-            assert_eq!(i6[l], i, "{} start at {}", K::NAME, chunk[l]);
+fn check_lanes<K: Kernel<W>, const W: usize, const L: usize>(xs: &[f64]) {
+    for chunk in xs.chunks_exact(L) {
+        let x: [f64; L] = std::array::from_fn(|l| chunk[l]);
+        let (i0, w) = K::weights_lanes(x);
+        for l in 0..L {
+            let (i, wl) = K::weights(chunk[l]);
+            assert_eq!(i0[l], i, "{} start at {} (L = {L})", K::NAME, chunk[l]);
             assert_eq!(
-                w6[l].map(f64::to_bits),
-                w.map(f64::to_bits),
-                "{} at {}",
+                std::array::from_fn::<_, W, _>(|j| w[j][l].to_bits()),
+                wl.map(f64::to_bits),
+                "{} at {} (L = {L})",
                 K::NAME,
                 chunk[l]
             );
-            if l < 4 {
-                assert_eq!(i4[l], i, "{} start at {}", K::NAME, chunk[l]);
-                assert_eq!(
-                    w4[l].map(f64::to_bits),
-                    w.map(f64::to_bits),
-                    "{} at {}",
-                    K::NAME,
-                    chunk[l]
-                );
-            }
         }
     }
+}
+
+fn check<K: Kernel<W>, const W: usize>() {
+    let xs = coordinates();
+    // 4 and 6: the lanes of one point's stencils in 2D and 3D; 8: a block of points.
+    check_lanes::<K, W, 4>(&xs);
+    check_lanes::<K, W, 6>(&xs);
+    check_lanes::<K, W, 8>(&xs);
 }
 
 #[test]
@@ -168,4 +163,42 @@ fn simd_dispatch_is_bit_identical_to_the_baseline() {
     )
     .unwrap();
     check_dispatch(&grid, 24);
+}
+
+/// The interpolations compute their points' stencils in blocks of eight (the last one
+/// padded): every value is the same bits as the point interpolated alone, for every count
+/// up to three blocks and for every kernel.
+#[test]
+fn blocks_of_points_do_not_change_interpolated_values() {
+    let grid = Grid::<2>::periodic([32, 24], 1.0 / 32.0, [0.25, -0.5]).unwrap();
+    let grid3 = Grid::<3>::periodic([12, 10, 14], 0.1, [-0.3, 0.0, 0.7]).unwrap();
+    for kind in KernelKind::ALL {
+        let mut rng = Rng::seed_from_u64(31);
+        let x = random_points(kind, &grid, &mut rng);
+        let x3 = random_points(kind, &grid3, &mut rng);
+        let u = random_face_vector(&grid, 5);
+        let c = random_cell(&grid3, 6);
+        for n in 1..=24 {
+            let mut all = vec![[0.0; 2]; n];
+            interpolate_vector(kind, &grid, &u, &x[..n], &mut all);
+            let mut all3 = vec![0.0; n];
+            interpolate_cell(kind, &grid3, &c, &x3[..n], &mut all3);
+            for k in 0..n {
+                let mut one = [[0.0; 2]];
+                interpolate_vector(kind, &grid, &u, &x[k..=k], &mut one);
+                assert_eq!(
+                    all[k].map(f64::to_bits),
+                    one[0].map(f64::to_bits),
+                    "{kind}: point {k} of {n}"
+                );
+                let mut one3 = [0.0];
+                interpolate_cell(kind, &grid3, &c, &x3[k..=k], &mut one3);
+                assert_eq!(
+                    all3[k].to_bits(),
+                    one3[0].to_bits(),
+                    "{kind} 3D: point {k} of {n}"
+                );
+            }
+        }
+    }
 }

@@ -109,17 +109,19 @@ impl Kernel<6> for Bao6 {
     }
 
     #[inline(always)]
-    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; 6]; L]) {
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; L]; 6]) {
         let (i0, r) = floor_split_lanes(x, -2);
         // The steps of `bao6_phis`, each over all lanes.
         let mut p0 = [0.0; L];
         for l in 0..L {
             p0[l] = bao6_phi0(r[l]);
         }
-        let mut w = [[0.0; 6]; L];
+        let mut w = [[0.0; L]; 6];
         for l in 0..L {
             let p = bao6_from_phi0(r[l], p0[l]);
-            w[l] = [p[5], p[4], p[3], p[2], p[1], p[0]];
+            for j in 0..6 {
+                w[j][l] = p[5 - j];
+            }
         }
         (i0, w)
     }

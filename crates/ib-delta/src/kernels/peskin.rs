@@ -48,15 +48,18 @@ impl Kernel<4> for Peskin4 {
     }
 
     #[inline(always)]
-    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; 4]; L]) {
+    fn weights_lanes<const L: usize>(x: [f64; L]) -> ([i64; L], [[f64; L]; 4]) {
         let (i0, r) = floor_split_lanes(x, -1);
         let mut q = [0.0; L];
         for l in 0..L {
             q[l] = peskin4_root(r[l]);
         }
-        let mut w = [[0.0; 4]; L];
+        let mut w = [[0.0; L]; 4];
         for l in 0..L {
-            w[l] = peskin4_weights(r[l], q[l]);
+            let wl = peskin4_weights(r[l], q[l]);
+            for j in 0..4 {
+                w[j][l] = wl[j];
+            }
         }
         (i0, w)
     }
