@@ -3,7 +3,7 @@
 use crate::error::FluidError;
 use crate::params::FluidParams;
 use crate::solver::FluidSolver;
-use crate::spectral::RealFftNd;
+use crate::spectral::{RealFftNd, abs_max_sum};
 use crate::state::{FluidState, Forcing, StepInfo};
 use crate::symbols::{Coefficients, Symbols};
 use ib_grid::ops::{advection, divergence, laplacian_face_row};
@@ -148,15 +148,21 @@ impl<const D: usize> Spectral<D> {
     }
 
     /// Finishes the inverse transforms of the solved spectra into `u` (and `p`, which
-    /// [`forward_rhs`](Self::forward_rhs) must have solved for).
-    fn inverse(&mut self, u: &mut FaceVector<D>, p: Option<&mut CellField<D>>) {
+    /// [`forward_rhs`](Self::forward_rhs) must have solved for). Returns `max |u_d|` over all
+    /// faces and whether every value of `u` is finite, found row by row as the rows are
+    /// written ([`RealFftNd::inverse_rest_scan`]).
+    fn inverse(&mut self, u: &mut FaceVector<D>, p: Option<&mut CellField<D>>) -> (f64, bool) {
+        let mut found = (0.0f64, true);
         for d in 0..D {
-            self.fft
-                .inverse_rest(&mut self.spec_u[d], u.component_mut(d).as_mut_slice());
+            let (max, finite) = self
+                .fft
+                .inverse_rest_scan(&mut self.spec_u[d], u.component_mut(d).as_mut_slice());
+            found = (found.0.max(max), found.1 && finite);
         }
         if let Some(p) = p {
             self.fft.inverse_rest(&mut self.spec_p, p.as_mut_slice());
         }
+        found
     }
 }
 
@@ -400,13 +406,12 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
         self.spectral
             .forward_rhs(g, params, &state.u, adv_terms, forcing, dt, pressure);
         let p = if pressure { Some(&mut state.p) } else { None };
-        self.spectral.inverse(&mut state.u, p);
+        let (max_velocity, finite) = self.spectral.inverse(&mut state.u, p);
         if form.is_some() {
             std::mem::swap(&mut self.adv, &mut state.n_prev);
             state.dt_prev = Some(dt);
         }
 
-        let (max_velocity, finite) = max_abs_finite(&state.u);
         if !finite {
             return Err(FluidError::NonFinite { what: "velocity" });
         }
@@ -421,48 +426,6 @@ impl<const D: usize> FluidSolver<D> for PeriodicFftSolver<D> {
             linear_iterations: 0,
         })
     }
-}
-
-/// `max |u_d|` over all faces, and whether every value is finite. The blocks are fixed, so
-/// which block sums could overflow does not depend on the number of threads; the maximum is
-/// exact in any order.
-fn max_abs_finite<const D: usize>(u: &FaceVector<D>) -> (f64, bool) {
-    let mut out = (0.0f64, true);
-    for c in u.components() {
-        let (m, ok) = c
-            .as_slice()
-            .par_chunks(BLOCK)
-            .map(|c| {
-                let (m, s) = abs_max_sum(c);
-                (m, s.is_finite())
-            })
-            .reduce(|| (0.0, true), |a, b| (a.0.max(b.0), a.1 && b.1));
-        out = (out.0.max(m), out.1 && ok);
-    }
-    out
-}
-
-/// `(max |x|, sum |x|)`, in independent lanes so that the loop vectorizes (`f64::max` would
-/// make it a serial chain). The sum is non-finite exactly when some value is (barring
-/// overflow), which `max` alone would not show for a NaN.
-fn abs_max_sum(x: &[f64]) -> (f64, f64) {
-    const L: usize = 8;
-    let (mut m, mut s) = ([0.0f64; L], [0.0f64; L]);
-    let chunks = x.chunks_exact(L);
-    let rest = chunks.remainder();
-    for c in chunks {
-        for i in 0..L {
-            let a = c[i].abs();
-            m[i] = if a > m[i] { a } else { m[i] };
-            s[i] += a;
-        }
-    }
-    for (i, v) in rest.iter().enumerate() {
-        let a = v.abs();
-        m[i] = if a > m[i] { a } else { m[i] };
-        s[i] += a;
-    }
-    (m.iter().fold(0.0, |a, &b| a.max(b)), s.iter().sum())
 }
 
 /// The phases of one step, timed (see [`phase_profile::profile`]). Not part of the stable API.

@@ -229,6 +229,30 @@ impl<const D: usize> RealFftNd<D> {
     /// an even row length, last mode of every row) are set to zero before the last axis is
     /// transformed: they are round-off, and dropping them keeps the real part.
     pub(crate) fn inverse_rest(&mut self, input: &mut [Complex<f64>], output: &mut [f64]) {
+        self.inverse_rows(input, output, false);
+    }
+
+    /// [`inverse_rest`](Self::inverse_rest) that also returns `max |output|` and whether
+    /// every output value is finite, scanned row by row right after each row's transform,
+    /// while the row is in cache (a separate pass over a 128^3 velocity reads 50 MB). The
+    /// rows are fixed, so the result does not depend on the number of threads ([`abs_max_sum`]
+    /// of each row: the maximum is exact in any order).
+    pub(crate) fn inverse_rest_scan(
+        &mut self,
+        input: &mut [Complex<f64>],
+        output: &mut [f64],
+    ) -> (f64, bool) {
+        self.inverse_rows(input, output, true)
+    }
+
+    /// [`inverse_rest`](Self::inverse_rest), with the scan of
+    /// [`inverse_rest_scan`](Self::inverse_rest_scan) when `scan` (else `(0, true)`).
+    fn inverse_rows(
+        &mut self,
+        input: &mut [Complex<f64>],
+        output: &mut [f64],
+        scan: bool,
+    ) -> (f64, bool) {
         let (nl, m) = (self.shape[D - 1], self.half_shape[D - 1]);
         assert_eq!(output.len(), self.shape.iter().product::<usize>());
         assert_eq!(input.len(), self.half_len());
@@ -244,7 +268,8 @@ impl<const D: usize> RealFftNd<D> {
             .par_chunks_mut(per * m)
             .zip(output.par_chunks_mut(per * nl))
             .zip(work.par_iter_mut())
-            .for_each(|((xs, ys), w)| {
+            .map(|((xs, ys), w)| {
+                let mut found = (0.0f64, true);
                 for (x, y) in xs.chunks_exact_mut(m).zip(ys.chunks_exact_mut(nl)) {
                     x[0].im = 0.0;
                     if nl % 2 == 0 {
@@ -252,9 +277,38 @@ impl<const D: usize> RealFftNd<D> {
                     }
                     c2r.process_with_scratch(x, y, &mut w.scratch)
                         .expect("row lengths are fixed when the plans are made");
+                    if scan {
+                        let (max, sum) = abs_max_sum(y);
+                        found = (found.0.max(max), found.1 && sum.is_finite());
+                    }
                 }
-            });
+                found
+            })
+            .reduce(|| (0.0, true), |a, b| (a.0.max(b.0), a.1 && b.1))
     }
+}
+
+/// `(max |x|, sum |x|)`, in independent lanes so that the loop vectorizes (`f64::max` would
+/// make it a serial chain). The sum is non-finite exactly when some value is (barring
+/// overflow), which `max` alone would not show for a NaN.
+pub(crate) fn abs_max_sum(x: &[f64]) -> (f64, f64) {
+    const L: usize = 8;
+    let (mut m, mut s) = ([0.0f64; L], [0.0f64; L]);
+    let chunks = x.chunks_exact(L);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for i in 0..L {
+            let a = c[i].abs();
+            m[i] = if a > m[i] { a } else { m[i] };
+            s[i] += a;
+        }
+    }
+    for (i, v) in rest.iter().enumerate() {
+        let a = v.abs();
+        m[i] = if a > m[i] { a } else { m[i] };
+        s[i] += a;
+    }
+    (m.iter().fold(0.0, |a, &b| a.max(b)), s.iter().sum())
 }
 
 /// A block of neighbouring lines along one strided axis `a`, gathered from every spectrum of

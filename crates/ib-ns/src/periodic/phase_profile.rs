@@ -34,9 +34,9 @@ pub fn profile<const D: usize>(n: usize) {
         "advection",
         "rhs rows + row FFTs + strided FFTs + solve",
         "fused pass with the solve (again)",
-        "inverse u (rest)",
+        "inverse u (rest, with the velocity scan)",
         "inverse p (rest)",
-        "checks",
+        "divergence check",
     ];
     let reps = 10;
     let mut t = [0.0f64; 6];
@@ -56,13 +56,14 @@ pub fn profile<const D: usize>(n: usize) {
         sp.solve(c, true);
         stamps[3] = Instant::now();
         for d in 0..D {
-            sp.fft
-                .inverse_rest(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice());
+            std::hint::black_box(
+                sp.fft
+                    .inverse_rest_scan(&mut sp.spec_u[d], out.component_mut(d).as_mut_slice()),
+            );
         }
         stamps[4] = Instant::now();
         sp.fft.inverse_rest(&mut sp.spec_p, p.as_mut_slice());
         stamps[5] = Instant::now();
-        std::hint::black_box(max_abs_finite(&out));
         std::hint::black_box(sp.max_div(&g, &out, None));
         stamps[6] = Instant::now();
         for i in 0..6 {
