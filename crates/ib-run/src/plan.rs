@@ -356,7 +356,7 @@ impl fmt::Display for Plan {
             "  sources        {}",
             if self.sources > 0 {
                 format!(
-                    "{} point sources + uniform external sink (load pressures relative to the mean pressure)",
+                    "{} sources + uniform external sink (load pressures relative to the mean pressure)",
                     self.sources
                 )
             } else {
