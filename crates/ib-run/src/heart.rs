@@ -14,8 +14,9 @@
 //!
 //! The sources and the sink are balanced by the uniform external sink of every case with
 //! sources (see [`crate::loads`]): the total fluid volume is fixed, the heart's volume may
-//! change, and the external sink sets the reference pressure. With `heart.source_radius`
-//! each of them is spread over a ball of that radius instead of one point.
+//! change, and the external sink sets the reference pressure. With `heart.sink_radius`
+//! (`heart.vein_source_radius`) the sink (each vein source) is spread over a ball of that
+//! radius instead of one point.
 //!
 //! Volume bookkeeping: the cavity `lv` is closed over the two ring loops, so
 //! `v_lv(t) - v_lv(0) = vq_mitral(t) - vq_aortic(t)` up to the flow through the wall between
@@ -129,17 +130,28 @@ pub(crate) fn expand(
         }
     }
     let m = &heart.landmarks;
-    let source = |name: String, position: [f64; 3], law: &crate::case::SourceLawSpec| SourceSpec {
-        name,
-        position: position.to_vec(),
-        strength: None,
-        law: Some(law.clone()),
-        coupling: spec.coupling,
-        radius: spec.source_radius,
-    };
-    let mut sources = vec![source(SINK.into(), m.aorta_sink, &spec.aorta)];
+    let source =
+        |name: String, position: [f64; 3], law: &crate::case::SourceLawSpec, radius| SourceSpec {
+            name,
+            position: position.to_vec(),
+            strength: None,
+            law: Some(law.clone()),
+            coupling: spec.coupling,
+            radius,
+        };
+    let mut sources = vec![source(
+        SINK.into(),
+        m.aorta_sink,
+        &spec.aorta,
+        spec.sink_radius,
+    )];
     for (k, &x) in m.vein_sources.iter().enumerate() {
-        sources.push(source(vein_source(k), x, &spec.veins));
+        sources.push(source(
+            vein_source(k),
+            x,
+            &spec.veins,
+            spec.vein_source_radius,
+        ));
     }
     let gauges = [m.ventricle_gauge, m.atrium_gauge, m.aorta_gauge]
         .iter()

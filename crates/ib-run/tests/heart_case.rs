@@ -129,3 +129,28 @@ fn a_heart_outside_the_domain_is_refused_at_build() {
         .to_string();
     assert!(e.contains("outside the domain"), "{e}");
 }
+
+#[test]
+fn the_sink_and_the_vein_sources_take_their_own_ball_radius() {
+    // h = 0.5: a ball of radius 0.5 holds the centre and its 6 lattice neighbours.
+    let count = |heart: &str| {
+        let case = parse(&text(heart, ""), Path::new("heart.ron")).unwrap();
+        let sim = build::<3>(&case).unwrap();
+        let n = |name: &str| sim.source(name).unwrap().points().len();
+        (n("aorta"), n("vein_0"), n("vein_3"))
+    };
+    assert_eq!(count(""), (1, 1, 1));
+    assert_eq!(count("sink_radius: 0.5,"), (7, 1, 1));
+    assert_eq!(count("vein_source_radius: 0.5,"), (1, 7, 7));
+    // The one radius of before is refused with the names of the two.
+    match parse(&text("source_radius: 0.5,", ""), Path::new("heart.ron")) {
+        Err(CaseError::Parse { field, message, .. }) => {
+            assert_eq!(field, "heart");
+            assert!(
+                message.contains("sink_radius") && message.contains("vein_source_radius"),
+                "{message}"
+            );
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}

@@ -48,8 +48,13 @@ pub struct HeartSpec {
     /// How the laws read the pressure; left out: `SelfCorrected`.
     #[serde(default, deserialize_with = "super::schema::some")]
     pub coupling: Option<Coupling>,
-    /// Radius of the ball each of the heart's sources (the aortic sink and the vein sources)
-    /// is spread over, cm (see [`SourceSpec::radius`](super::SourceSpec)); left out: points.
+    /// Radius of the ball the aortic sink is spread over, cm (see
+    /// [`SourceSpec::radius`](super::SourceSpec)); left out: a point.
     #[serde(default, deserialize_with = "super::schema::some")]
-    pub source_radius: Option<Positive>,
+    pub sink_radius: Option<Positive>,
+    /// Radius of the ball each vein source is spread over, cm; left out: points. A ball
+    /// whose kernel reaches a vein's cap puts the source's divergence on a stiff wall, which
+    /// raises a pressure spike there that the law reads (docs/heart_probes.md, session 22).
+    #[serde(default, deserialize_with = "super::schema::some")]
+    pub vein_source_radius: Option<Positive>,
 }
