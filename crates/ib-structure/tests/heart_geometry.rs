@@ -480,16 +480,6 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
 }
 
 /// Asserts every fiber and cross link of `part`'s sheets is at most `limit` long.
-fn assert_links_within(part: &HeartPart, limit: f64) {
-    let x = part.structure.points();
-    for sheet in &part.sheets {
-        for e in sheet.fibers.iter().chain(&sheet.cross) {
-            let l = dist(x[e[0]], x[e[1]]);
-            assert!(l <= limit, "{}: a link of {l} (limit {limit})", sheet.name);
-        }
-    }
-}
-
 /// The free-edge length of each aortic cusp built open: its boundary edges off the wall (the
 /// ring and the commissure lines lie on it, at the ring radius).
 fn open_free_edges(h: &LeftHeart) -> Vec<f64> {

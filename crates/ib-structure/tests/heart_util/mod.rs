@@ -111,3 +111,15 @@ pub fn min_dist(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     }
     best
 }
+
+/// Every fiber and cross link of every sheet of `part` is at most `limit` long.
+#[track_caller]
+pub fn assert_links_within(part: &HeartPart, limit: f64) {
+    let x = part.structure.points();
+    for sheet in &part.sheets {
+        for e in sheet.fibers.iter().chain(&sheet.cross) {
+            let l = dist(x[e[0]], x[e[1]]);
+            assert!(l <= limit, "{}: a link of {l} (limit {limit})", sheet.name);
+        }
+    }
+}

@@ -1,6 +1,7 @@
-//! The mitral valve: two leaflets hanging from the mitral ring as an open funnel, chordae from
-//! their free edges to two papillary tips, each carried on the ventricular wall by a papillary
-//! muscle: links from the tip to copies of its nearest endocardial points.
+//! The mitral valve: two leaflets hanging from the mitral ring as an open funnel (or built
+//! closed, meeting along a coaptation arc), chordae from their free edges to two papillary
+//! tips, each carried on the ventricular wall by a papillary muscle: links from the tip to
+//! copies of its nearest endocardial points.
 
 use std::f64::consts::PI;
 
@@ -27,6 +28,73 @@ pub(crate) struct MitralBuild {
 /// How many endocardial points carry each papillary tip.
 const PAPILLARY_ROOTS: usize = 8;
 
+/// The coaptation line of a valve built closed (`coaptation_arc > 0`): a circular arc in the
+/// ring plane from the first commissure `a` to the second `b`, of length `ratio |b - a|`,
+/// bowed away from the anterior leaflet (towards `-n_a`, `n_a` the unit vector from the ring's
+/// centre to the anterior leaflet's middle).
+#[derive(Debug, Clone, Copy)]
+struct CoaptationArc {
+    /// Centre of the arc's circle (on the anterior side of the chord).
+    center: [f64; 2],
+    radius: f64,
+    /// Half the angle the arc subtends at `center`.
+    half_angle: f64,
+    /// Unit vectors: from `center` towards the arc's middle, and along the chord from `a` to `b`.
+    n: [f64; 2],
+    e: [f64; 2],
+}
+
+impl CoaptationArc {
+    fn new(a: [f64; 2], b: [f64; 2], ratio: f64) -> CoaptationArc {
+        let d = (b[0] - a[0]).hypot(b[1] - a[1]);
+        let e = [(b[0] - a[0]) / d, (b[1] - a[1]) / d];
+        // The chord's normal away from the anterior leaflet: with the commissures in
+        // counterclockwise order round the anterior leaflet, `e` turned counterclockwise.
+        let n = [-e[1], e[0]];
+        // theta / sin(theta) = ratio, by Newton from the half circle (increasing on (0, pi)).
+        let mut t = std::f64::consts::FRAC_PI_2;
+        for _ in 0..50 {
+            let f = t / t.sin() - ratio;
+            let df = (t.sin() - t * t.cos()) / (t.sin() * t.sin());
+            t -= f / df;
+        }
+        let radius = 0.5 * d / t.sin();
+        let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+        let back = radius * t.cos();
+        CoaptationArc {
+            center: [m[0] - back * n[0], m[1] - back * n[1]],
+            radius,
+            half_angle: t,
+            n,
+            e,
+        }
+    }
+
+    /// The arc's length.
+    fn length(&self) -> f64 {
+        2.0 * self.half_angle * self.radius
+    }
+
+    /// The point at fraction `u` of the arc from `a`, `offset` outwards (away from `center`).
+    fn point(&self, u: f64, offset: f64) -> [f64; 2] {
+        let psi = self.half_angle * (2.0 * u - 1.0);
+        let r = self.radius + offset;
+        let (sn, cs) = psi.sin_cos();
+        [
+            self.center[0] + r * (cs * self.n[0] + sn * self.e[0]),
+            self.center[1] + r * (cs * self.n[1] + sn * self.e[1]),
+        ]
+    }
+}
+
+/// Which leaflet [`leaflet`] builds: the anterior one runs from the first commissure to the
+/// second, the posterior one back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Anterior,
+    Posterior,
+}
+
 /// One leaflet over the ring points `top` (counterclockwise, from one commissure to the
 /// other), as rows of constant `eta` in `[0, 1]` across `xi` in `[0, 1]`:
 ///
@@ -37,6 +105,11 @@ const PAPILLARY_ROOTS: usize = 8;
 /// ```
 ///
 /// so with a `skirt` the last `skirt` of the drop hangs straight down at the free-edge radius.
+/// Built closed (`coaptation_arc > 0`), the horizontal position goes instead in a straight
+/// line from the ring's point at that angle to the free edge's point on the coaptation arc,
+/// `F(xi)`, reached at `eta = 1 - skirt`: `F` runs along the arc (inset from each commissure
+/// by half the `commissure_gap`), half a spacing inside it for the anterior leaflet and
+/// outside it for the posterior one.
 ///
 /// Rows are resampled at equal arclength (`0.7 s`) and zipped together; returns the sheet
 /// and its rows with their `eta`, from the ring (`top`, `eta = 0`) to the free edge (the last,
@@ -46,9 +119,12 @@ fn leaflet(
     top: &[usize],
     lay: &Layout,
     p: &LeftHeartParams,
-    mid_length: f64,
-    name: &str,
+    side: Side,
 ) -> (SheetBuilder, Vec<(f64, Vec<usize>)>) {
+    let (mid_length, name) = match side {
+        Side::Anterior => (p.mitral_valve.anterior_length, "anterior leaflet"),
+        Side::Posterior => (p.mitral_valve.posterior_length, "posterior leaflet"),
+    };
     let mv = &p.mitral_valve;
     let g = &lay.mitral;
     let s = lay.s;
@@ -58,14 +134,45 @@ fn leaflet(
     let r_free = mv.free_edge_fraction * g.radius;
     let gamma = 0.5 * mv.commissure_gap * s / r_free;
     let h = |xi: f64| mv.commissure_length + (mid_length - mv.commissure_length) * (PI * xi).sin();
+    let arc = (mv.coaptation_arc > 0.0).then(|| {
+        let c = lay.commissure;
+        let at = |m: usize| {
+            let t = g.angle(m);
+            [
+                g.center[0] + g.radius * t.cos(),
+                g.center[1] + g.radius * t.sin(),
+            ]
+        };
+        CoaptationArc::new(at(0), at(c), mv.coaptation_arc)
+    });
     let point = |xi: f64, eta: f64| {
         let t = phi0 + gamma * eta + xi * (span - 2.0 * gamma * eta);
-        let r = g.radius + (r_free - g.radius) * (eta / (1.0 - mv.skirt)).min(1.0);
-        [
-            g.center[0] + r * t.cos(),
-            g.center[1] + r * t.sin(),
-            g.center[2] - eta * h(xi),
-        ]
+        let w = (eta / (1.0 - mv.skirt)).min(1.0);
+        let z = g.center[2] - eta * h(xi);
+        match &arc {
+            None => {
+                let r = g.radius + (r_free - g.radius) * w;
+                [g.center[0] + r * t.cos(), g.center[1] + r * t.sin(), z]
+            }
+            Some(arc) => {
+                let inset = 0.5 * mv.commissure_gap * s / arc.length();
+                let along = inset + xi * (1.0 - 2.0 * inset);
+                let (u, offset) = match side {
+                    Side::Anterior => (along, -0.5 * s),
+                    Side::Posterior => (1.0 - along, 0.5 * s),
+                };
+                let f = arc.point(u, offset);
+                let ring = [
+                    g.center[0] + g.radius * t.cos(),
+                    g.center[1] + g.radius * t.sin(),
+                ];
+                [
+                    ring[0] + (f[0] - ring[0]) * w,
+                    ring[1] + (f[1] - ring[1]) * w,
+                    z,
+                ]
+            }
+        }
     };
     // Rows: the largest step `|dX/d eta| / K` below the zipper gap (`X` is piecewise linear
     // in `eta`, with a kink where a skirt starts).
@@ -138,22 +245,8 @@ pub(crate) fn mitral_valve(
     let anterior: Vec<usize> = ring[..=c].to_vec();
     let mut posterior: Vec<usize> = ring[c..].to_vec();
     posterior.push(ring[0]);
-    let (sa, rows_a) = leaflet(
-        &mut pb,
-        &anterior,
-        lay,
-        p,
-        mv.anterior_length,
-        "anterior leaflet",
-    );
-    let (sp, rows_p) = leaflet(
-        &mut pb,
-        &posterior,
-        lay,
-        p,
-        mv.posterior_length,
-        "posterior leaflet",
-    );
+    let (sa, rows_a) = leaflet(&mut pb, &anterior, lay, p, Side::Anterior);
+    let (sp, rows_p) = leaflet(&mut pb, &posterior, lay, p, Side::Posterior);
     pb.sheets.push(sa);
     pb.sheets.push(sp);
 
@@ -180,12 +273,14 @@ pub(crate) fn mitral_valve(
             } else {
                 tips[1]
             };
-            let slack = if mv.fiber_law == SpringLaw::Cable {
+            let slack = if mv.fiber_law == SpringLaw::Cable && mv.coaptation_arc == 0.0 {
                 let depth = eta * mv.coaptation_depth;
                 let closed = closed_column_point(pb.points[f], g.center, g.radius, depth);
                 (norm(&sub(&closed, &pb.points[tip])) - d(tip)).max(0.0)
             } else {
-                0.0 // a spring that pushes must start at rest
+                // A spring that pushes must start at rest; a valve built closed is held
+                // where it is built.
+                0.0
             };
             pb.chordae.push((f, tip, k, slack));
         }
@@ -224,7 +319,47 @@ pub(crate) fn mitral_valve(
 
 #[cfg(test)]
 mod tests {
-    use super::closed_column_point;
+    use super::{CoaptationArc, closed_column_point};
+
+    #[test]
+    fn the_coaptation_arc_joins_the_commissures_with_its_length_and_bows_away() {
+        // Commissures of a ring of radius 1.3 about the origin, 120 degrees round +x.
+        let r = 1.3;
+        let t = 60f64.to_radians();
+        let (a, b) = ([r * t.cos(), -r * t.sin()], [r * t.cos(), r * t.sin()]);
+        let d = 2.0 * r * t.sin();
+        for ratio in [1.1, 1.3, std::f64::consts::FRAC_PI_2] {
+            let arc = CoaptationArc::new(a, b, ratio);
+            assert!((arc.length() - ratio * d).abs() < 1e-12, "{ratio}");
+            for (u, end) in [(0.0, a), (1.0, b)] {
+                let x = arc.point(u, 0.0);
+                assert!((x[0] - end[0]).hypot(x[1] - end[1]) < 1e-12);
+            }
+            // The polyline through many points has the arc's length; the middle lies on
+            // the chord's normal, bowed towards -x (away from the anterior leaflet).
+            let pts: Vec<[f64; 2]> = (0..=4000)
+                .map(|i| arc.point(i as f64 / 4000.0, 0.0))
+                .collect();
+            let len: f64 = pts
+                .windows(2)
+                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+                .sum();
+            assert!(
+                (len - ratio * d).abs() < 1e-6,
+                "{len} against {}",
+                ratio * d
+            );
+            let mid = arc.point(0.5, 0.0);
+            assert!(mid[1].abs() < 1e-12 && mid[0] < r * t.cos());
+            // An offset point is that much farther from the arc's centre.
+            let (x, y) = (arc.point(0.3, 0.1), arc.point(0.3, 0.0));
+            let dc = |p: [f64; 2]| (p[0] - arc.center[0]).hypot(p[1] - arc.center[1]);
+            assert!((dc(x) - dc(y) - 0.1).abs() < 1e-12);
+        }
+        // The half circle: its centre is the chord's middle.
+        let half = CoaptationArc::new(a, b, std::f64::consts::FRAC_PI_2);
+        assert!((half.center[0] - r * t.cos()).abs() < 1e-12 && half.center[1].abs() < 1e-12);
+    }
 
     #[test]
     fn the_closed_free_edge_is_the_column_swung_about_the_ring() {

@@ -55,7 +55,12 @@
 //!   leaflets there, against prolapse into the atrium. With `belly_chordae > 0` a second row
 //!   of chordae holds each leaflet that fraction of the way down (slack in the same way,
 //!   taut once the swung column puts the row `belly_chordae * coaptation_depth` below the
-//!   ring), against the belly's ballooning.
+//!   ring), against the belly's ballooning. Or (`coaptation_arc > 0`) built closed: both
+//!   free edges on one arc from commissure to commissure (the coaptation line, bowed towards
+//!   the posterior leaflet and longer than the commissures' distance, so the anterior edge
+//!   can swing across and open the valve without stretching), the anterior half a spacing
+//!   inside it and the posterior half a spacing outside; with a `skirt` the two leaflets end
+//!   in lips face to face. The chordae then hold the free edges where they are built.
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by

@@ -158,6 +158,17 @@ pub struct MitralValveParams {
     /// the first `1 - skirt` of the drop and the rest is a cylinder: closing folds the skirts
     /// of the two leaflets against each other face to face, lips `skirt` of the drop deep.
     pub skirt: f64,
+    /// 0 (the default): the leaflets are built open, as the funnel above. `> 0`: they are
+    /// built closed, both free edges on one circular arc (the coaptation line) from one
+    /// commissure to the other, bowed towards the posterior leaflet, whose length is
+    /// `coaptation_arc` times the distance between the commissures, in `[1.1, pi/2]` (`pi/2`:
+    /// a half circle). The anterior leaflet's free edge lies half a `spacing` inside the arc,
+    /// the posterior's half a spacing outside, so a `skirt` makes them lips face to face, a
+    /// spacing apart, as built; `free_edge_fraction` is then unused. The arc being longer
+    /// than the chord is what lets the valve open: the anterior free edge swings across to
+    /// bow the other way without stretching. The chordae hold the free edges where they are
+    /// built (no slack), against prolapse.
+    pub coaptation_arc: f64,
     /// Width of the commissural slits at the free edge, in units of `spacing`, in `[0, 4]`.
     pub commissure_gap: f64,
     /// Depth of the papillary tips below the base plane, cm, > the longer leaflet.
@@ -175,7 +186,8 @@ pub struct MitralValveParams {
     /// in `(0, commissure_length]`. Each chorda's rest length is its length when its leaflet
     /// column, swung about the ring like a hinge, has its free edge at this depth (or the
     /// initial length if that is longer): slack while the valve opens and closes, taut
-    /// against prolapse into the atrium.
+    /// against prolapse into the atrium. Unused for a valve built closed (`coaptation_arc >
+    /// 0`), whose chordae are at rest as built.
     pub coaptation_depth: f64,
     /// Where a second row of chordae (the "strut" chordae of the leaflets' bellies) holds each
     /// leaflet, as a fraction of the way from the ring to the free edge, in `[0, 0.9]`; 0 (the
@@ -394,6 +406,7 @@ impl Default for LeftHeartParams {
                 commissure_length: 0.6,
                 free_edge_fraction: 0.75,
                 skirt: 0.0,
+                coaptation_arc: 0.0,
                 commissure_gap: 1.0,
                 papillary_depth: 3.3,
                 papillary_offset: 0.9,

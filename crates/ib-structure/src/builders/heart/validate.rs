@@ -181,6 +181,13 @@ impl LeftHeartParams {
             1.0,
         )?;
         within("mitral_valve.skirt", m.skirt, 0.0, 0.8)?;
+        require(
+            m.coaptation_arc == 0.0
+                || (m.coaptation_arc >= 1.1 && m.coaptation_arc <= std::f64::consts::FRAC_PI_2),
+            "mitral_valve.coaptation_arc",
+            m.coaptation_arc,
+            "0 (built open) or a ratio in [1.1, pi/2] (built closed)",
+        )?;
         within("mitral_valve.commissure_gap", m.commissure_gap, 0.0, 4.0)?;
         let longer = m.anterior_length.max(m.posterior_length);
         require(
