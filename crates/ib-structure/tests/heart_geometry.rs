@@ -479,7 +479,6 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
     assert!(err.contains("aortic_valve.cusp_height"), "{err}");
 }
 
-/// Asserts every fiber and cross link of `part`'s sheets is at most `limit` long.
 /// The free-edge length of each aortic cusp built open: its boundary edges off the wall (the
 /// ring and the commissure lines lie on it, at the ring radius).
 fn open_free_edges(h: &LeftHeart) -> Vec<f64> {

@@ -51,13 +51,7 @@ impl CoaptationArc {
         // The chord's normal away from the anterior leaflet: with the commissures in
         // counterclockwise order round the anterior leaflet, `e` turned counterclockwise.
         let n = [-e[1], e[0]];
-        // theta / sin(theta) = ratio, by Newton from the half circle (increasing on (0, pi)).
-        let mut t = std::f64::consts::FRAC_PI_2;
-        for _ in 0..50 {
-            let f = t / t.sin() - ratio;
-            let df = (t.sin() - t * t.cos()) / (t.sin() * t.sin());
-            t -= f / df;
-        }
+        let t = arc_half_angle(ratio);
         let radius = 0.5 * d / t.sin();
         let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
         let back = radius * t.cos();
@@ -87,6 +81,23 @@ impl CoaptationArc {
     }
 }
 
+/// The half angle `theta` of a circular arc `ratio` times as long as its chord:
+/// `theta / sin(theta) = ratio`, for `ratio` in `[1, pi/2]` (`theta` in `[0, pi/2]`). Newton
+/// from the half circle: `theta / sin(theta)` is increasing and convex on `(0, pi)`, so the
+/// iterates fall monotonically onto the root.
+pub(crate) fn arc_half_angle(ratio: f64) -> f64 {
+    let mut t = std::f64::consts::FRAC_PI_2;
+    for _ in 0..50 {
+        let f = t / t.sin() - ratio;
+        if f.abs() < 1e-15 {
+            break;
+        }
+        let df = (t.sin() - t * t.cos()) / (t.sin() * t.sin());
+        t -= f / df;
+    }
+    t
+}
+
 /// Which leaflet [`leaflet`] builds: the anterior one runs from the first commissure to the
 /// second, the posterior one back.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,11 +116,12 @@ enum Side {
 /// ```
 ///
 /// so with a `skirt` the last `skirt` of the drop hangs straight down at the free-edge radius.
-/// Built closed (`coaptation_arc > 0`), the horizontal position goes instead in a straight
-/// line from the ring's point at that angle to the free edge's point on the coaptation arc,
-/// `F(xi)`, reached at `eta = 1 - skirt`: `F` runs along the arc (inset from each commissure
-/// by half the `commissure_gap`), half a spacing inside it for the anterior leaflet and
-/// outside it for the posterior one.
+/// Built closed (`coaptation_arc > 0`), the horizontal position at `(xi, eta)` is instead
+/// `P + (F(xi) - P) min(eta / (1 - skirt), 1)`, `P` the point at the angle above on the ring's
+/// circle (so the commissural slits open downwards as for the funnel) and `F(xi)` the free
+/// edge's point: `F` runs along the coaptation arc, inset from each commissure by half the
+/// `commissure_gap`, half a spacing inside it for the anterior leaflet and outside it for
+/// the posterior one.
 ///
 /// Rows are resampled at equal arclength (`0.7 s`) and zipped together; returns the sheet
 /// and its rows with their `eta`, from the ring (`top`, `eta = 0`) to the free edge (the last,

@@ -162,12 +162,18 @@ pub struct MitralValveParams {
     /// built closed, both free edges on one circular arc (the coaptation line) from one
     /// commissure to the other, bowed towards the posterior leaflet, whose length is
     /// `coaptation_arc` times the distance between the commissures, in `[1.1, pi/2]` (`pi/2`:
-    /// a half circle). The anterior leaflet's free edge lies half a `spacing` inside the arc,
-    /// the posterior's half a spacing outside, so a `skirt` makes them lips face to face, a
-    /// spacing apart, as built; `free_edge_fraction` is then unused. The arc being longer
-    /// than the chord is what lets the valve open: the anterior free edge swings across to
-    /// bow the other way without stretching. The chordae hold the free edges where they are
-    /// built (no slack), against prolapse.
+    /// a half circle), and which must meet the ring at 10 degrees or more (refused otherwise:
+    /// with `anterior_span` 180 and a half circle the posterior leaflet would have no width).
+    /// The anterior leaflet's free edge lies half a `spacing` inside the arc, the posterior's
+    /// half a spacing outside (near the commissures that can be up to half a spacing beyond
+    /// the ring's radius), so a `skirt` makes them lips face to face, a spacing apart, as
+    /// built. The free-edge radius is then not used, but `free_edge_fraction` still sets the
+    /// angle by which the columns' ring ends drift from the commissures with depth (the
+    /// slits, as for the funnel), and `commissure_gap` also insets each free edge's ends along
+    /// the arc by half the gap. The arc being longer than the chord is what lets the valve
+    /// open: the anterior free edge swings across to bow the other way without stretching.
+    /// The chordae (also the `belly_chordae`) are at rest as built: they hold the free edges
+    /// where they are built, against prolapse.
     pub coaptation_arc: f64,
     /// Width of the commissural slits at the free edge, in units of `spacing`, in `[0, 4]`.
     pub commissure_gap: f64,

@@ -188,6 +188,22 @@ impl LeftHeartParams {
             m.coaptation_arc,
             "0 (built open) or a ratio in [1.1, pi/2] (built closed)",
         )?;
+        if m.coaptation_arc > 0.0 {
+            // The arc meets the ring at `(180 - span / 2) - theta` degrees; at 0 the posterior
+            // leaflet would have no width.
+            let theta = super::mitral::arc_half_angle(m.coaptation_arc).to_degrees();
+            let meet = 180.0 - 0.5 * m.anterior_span - theta;
+            require(
+                meet >= 10.0,
+                "mitral_valve.coaptation_arc",
+                m.coaptation_arc,
+                &format!(
+                    "a ratio whose arc meets the ring at >= 10 degrees (it meets it at {meet:.1} \
+                     with anterior_span = {}; shorten the arc or the anterior span)",
+                    m.anterior_span
+                ),
+            )?;
+        }
         within("mitral_valve.commissure_gap", m.commissure_gap, 0.0, 4.0)?;
         let longer = m.anterior_length.max(m.posterior_length);
         require(
