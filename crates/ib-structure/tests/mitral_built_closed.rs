@@ -16,6 +16,18 @@ fn sheet_points(part: &HeartPart, name: &str) -> Vec<[f64; 3]> {
     idx.into_iter().map(|i| x[i]).collect()
 }
 
+/// The free edge of the sheet named `name`: the points where its chordae start, in their
+/// order (along the free edge).
+fn free_edge(part: &HeartPart, name: &str) -> Vec<[f64; 3]> {
+    let x = part.structure.points();
+    let pts = sheet_points(part, name);
+    part.chordae
+        .iter()
+        .map(|c| x[c[0]])
+        .filter(|p| pts.contains(p))
+        .collect()
+}
+
 /// The coaptation arc's circle (centre, radius) recomputed from the built ring: the arc joins
 /// the ring's first point and its point at `anterior_span` (the commissures), `ratio` times
 /// as long as their chord, bowed away from the anterior leaflet (towards `-x`).
@@ -94,18 +106,8 @@ fn a_mitral_valve_built_closed_covers_its_ring() {
     // leaflet has a point of the anterior leaflet's skirt within 1.5 s and none closer than
     // 0.5 s: face to face, not touching. (The anterior leaflet hangs lower, 2.0 cm against
     // 1.6 at the middle.)
-    let x = shut.mitral_valve.structure.points();
-    let (ant, post) = (
-        sheet_points(&shut.mitral_valve, "anterior leaflet"),
-        sheet_points(&shut.mitral_valve, "posterior leaflet"),
-    );
-    let free: Vec<[f64; 3]> = shut
-        .mitral_valve
-        .chordae
-        .iter()
-        .map(|c| x[c[0]])
-        .filter(|p| post.contains(p))
-        .collect();
+    let ant = sheet_points(&shut.mitral_valve, "anterior leaflet");
+    let free = free_edge(&shut.mitral_valve, "posterior leaflet");
     assert!(free.len() > 20, "{} free-edge points", free.len());
     for p in &free {
         let g = ant
@@ -127,14 +129,7 @@ fn a_mitral_valve_built_closed_covers_its_ring() {
         ("anterior leaflet", -0.5 * s, -1.0),
         ("posterior leaflet", 0.5 * s, 1.0),
     ] {
-        let pts = sheet_points(&shut.mitral_valve, name);
-        let edge: Vec<[f64; 3]> = shut
-            .mitral_valve
-            .chordae
-            .iter()
-            .map(|c| x[c[0]])
-            .filter(|p| pts.contains(p))
-            .collect();
+        let edge = free_edge(&shut.mitral_valve, name);
         for p in &edge {
             let d = (p[0] - centre[0]).hypot(p[1] - centre[1]);
             assert!(
