@@ -49,6 +49,36 @@
 //! posts) are copies of the aorta's tube points there ([`AorticBuild::posts`]). With sinuses
 //! (`aorta.sinus_bulge > 0`) the posts stand at the sinotubular junction, `cusp_height` ring
 //! radii up exactly, and the pocket behind each cusp reaches out into its sinus.
+//!
+//! # Built closed on posts (`coaptation_drop > 0`)
+//!
+//! The open build cannot close: to meet at the centre at a height `z_c`, a cusp's middle must
+//! be at least `hypot(r_a, z_c)` long from the ring to the free edge, and each half of the
+//! free edge at least `hypot(r_a, H - z_c)` from its post; the open build gets its free-edge
+//! length by dipping the edge, which shortens the middle by as much, and with an orifice of at
+//! least 0.2 ring radii, any `free_edge_slack` and posts up to 3 ring radii high (the free edge
+//! above the ring) the two never hold together: the highest centre the middle reaches stays
+//! more than 0.1 ring radii below the lowest the free edge reaches
+//! (`tests::cusps_built_open_cannot_reach_the_centre`). The cusps then stop short of the axis
+//! in diastole, and the hole between them is sealed only by the kernel's width.
+//!
+//! This build starts from the closed state, with the posts of the open build: cusp `k`'s
+//! commissure lines stand on the wall from `A` and `B` up to the posts at height `H`, and its
+//! row `sigma` blends, in the ring's plane, the ring arc and the free edge of the flat closed
+//! build (straight from `A` to the apex `g / (2 sin 60)` out on the cusp's bisector and on to
+//! `B`), at the height
+//!
+//! ```text
+//! z(sigma, lambda) = sigma (H - (H - z_c) t(lambda)) - D sin(pi sigma) sin(pi lambda)
+//! ```
+//!
+//! where `t` runs from 0 at the commissures to 1 at the apex (`2 lambda`, then `2 - 2 lambda`)
+//! and `z_c = H - coaptation_drop r_a`. So each free edge falls in a straight line from its
+//! posts to the apex, face to face with its neighbours' across the commissures' radial planes
+//! (`g / 2` from each at the apex, less nearer the posts), and the belly sags by `D`. Each
+//! half of the free edge is `hypot(run, coaptation_drop r_a)` long (`run` about `r_a`, post to
+//! apex), longer than the ring arc's `pi r_a / 3` once the drop is above about a third of
+//! `r_a`: the cusps can open against the wall without stretching their free edges.
 
 use std::f64::consts::PI;
 
@@ -118,6 +148,9 @@ fn at(g: &RingGeom, r: f64, psi: f64, z: f64) -> [f64; 3] {
 pub(crate) fn aortic_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
     if p.aortic_valve.open_radius > 0.0 {
         return open_valve(p, lay);
+    }
+    if p.aortic_valve.coaptation_drop > 0.0 {
+        return closed_on_posts(p, lay);
     }
     let av = &p.aortic_valve;
     let g = &lay.aortic;
@@ -235,21 +268,16 @@ fn free_edge_dip(r_a: f64, r_e: f64, slack: f64) -> f64 {
     hi
 }
 
-/// The open build (see the module documentation).
-fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
+/// The tube row the commissure posts stand on and its height above the ring: an even straight
+/// row (its points lie on the ring's angles), at the sinotubular junction if there are
+/// sinuses.
+fn post_row(p: &LeftHeartParams, lay: &Layout) -> Result<(usize, f64), HeartError> {
     let av = &p.aortic_valve;
-    let g = &lay.aortic;
-    let mut pb = PartBuilder::new(PartId::AorticValve);
-    let ring = pb.extend(g.points());
-    let r_a = g.radius;
-    let r_e = av.open_radius * r_a;
     let tube = &lay.aorta;
-    // The posts sit on an even straight row of the tube (its points there lie on the ring's
-    // angles): at the sinotubular junction if there are sinuses.
     let top = if tube.first_straight() > 0 {
         tube.first_straight()
     } else {
-        ((0.5 * av.cusp_height * r_a / tube.dz).round() as usize).max(1) * 2
+        ((0.5 * av.cusp_height * lay.aortic.radius / tube.dz).round() as usize).max(1) * 2
     };
     if top >= tube.count {
         return Err(HeartError::Geometry {
@@ -264,7 +292,16 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
             ),
         });
     }
-    let height = tube.z(top);
+    Ok((top, tube.z(top)))
+}
+
+/// The open build (see the module documentation).
+fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
+    let av = &p.aortic_valve;
+    let g = &lay.aortic;
+    let r_a = g.radius;
+    let r_e = av.open_radius * r_a;
+    let (top, height) = post_row(p, lay)?;
     let dip = free_edge_dip(r_a, r_e, av.free_edge_slack);
     let reach = (r_a - r_e).hypot(height - dip);
     if reach < r_a {
@@ -277,6 +314,87 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
             ),
         });
     }
+    let point = |sigma: f64, lam: f64| {
+        let f = (PI * lam).sin();
+        let r = r_a - sigma * (r_a - r_e) * f;
+        (r, lam, sigma * (height - dip * f))
+    };
+    Ok(cusps_on_posts(p, lay, top, reach, point))
+}
+
+/// The closed build on posts (see the module documentation).
+fn closed_on_posts(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartError> {
+    let av = &p.aortic_valve;
+    let g = &lay.aortic;
+    let r_a = g.radius;
+    let (top, height) = post_row(p, lay)?;
+    let z_c = height - av.coaptation_drop * r_a;
+    if z_c <= 0.0 {
+        return Err(HeartError::Geometry {
+            field: "aortic_valve.coaptation_drop".into(),
+            value: av.coaptation_drop,
+            problem: format!(
+                "the cusps would meet {:.3} cm below posts {height:.3} cm high: at or below the ring",
+                av.coaptation_drop * r_a
+            ),
+        });
+    }
+    let r_apex = 0.5 * av.coaptation_gap * lay.s / (PI / 3.0).sin();
+    let depth = av.belly_depth * r_a;
+    // In the ring's plane, row `sigma` blends the ring arc and the free edge (commissure,
+    // apex, commissure), as the flat closed build; in height it rises from the ring to the
+    // free edge, which falls linearly from the posts to the apex, and sags by the belly.
+    let point = |sigma: f64, lam: f64| {
+        let psi = lam * 2.0 * PI / 3.0;
+        let arc = [r_a * psi.cos(), r_a * psi.sin()];
+        // From the nearer commissure (fraction `t` of the way to the apex).
+        let (end, t) = if lam <= 0.5 {
+            (0.0, 2.0 * lam)
+        } else {
+            (2.0 * PI / 3.0, 2.0 - 2.0 * lam)
+        };
+        let u = [r_a * end.cos(), r_a * end.sin()];
+        let apex = [r_apex * (PI / 3.0).cos(), r_apex * (PI / 3.0).sin()];
+        let edge = [u[0] + t * (apex[0] - u[0]), u[1] + t * (apex[1] - u[1])];
+        let q = [
+            arc[0] + sigma * (edge[0] - arc[0]),
+            arc[1] + sigma * (edge[1] - arc[1]),
+        ];
+        let z_edge = height - (height - z_c) * t;
+        let z = sigma * z_edge - depth * (PI * sigma).sin() * (PI * lam).sin();
+        (q[0].hypot(q[1]), q[1].atan2(q[0]) / (2.0 * PI / 3.0), z)
+    };
+    // Rows close enough on the longest of the cusps' meridians.
+    let longest = (0..=32)
+        .map(|i| {
+            let lam = i as f64 / 32.0;
+            curve_length(|sigma| {
+                let (r, l, z) = point(sigma, lam);
+                let psi = l * 2.0 * PI / 3.0;
+                [r * psi.cos(), r * psi.sin(), z]
+            })
+        })
+        .fold(height, f64::max);
+    Ok(cusps_on_posts(p, lay, top, longest, point))
+}
+
+/// Three cusps between commissure lines on the wall, from the ring up to posts on tube row
+/// `top`, with rows `reach / limit` (rounded up) apart. `point(sigma, lam)` gives row
+/// `sigma`'s point `lam` of cusp `k` as (radius, fraction of the cusp's 120 degrees from its
+/// first commissure, height); rows 0 and the commissure lines (`lam` 0 and 1) lie on the wall.
+fn cusps_on_posts(
+    p: &LeftHeartParams,
+    lay: &Layout,
+    top: usize,
+    reach: f64,
+    point: impl Fn(f64, f64) -> (f64, f64, f64),
+) -> AorticBuild {
+    let g = &lay.aortic;
+    let mut pb = PartBuilder::new(PartId::AorticValve);
+    let ring = pb.extend(g.points());
+    let r_a = g.radius;
+    let tube = &lay.aorta;
+    let height = tube.z(top);
     let fr = Frame::new(p, lay);
     let (step, third, st, limit) = (fr.step, fr.third, fr.st, fr.limit);
     let at = |r: f64, psi: f64, z: f64| at(g, r, psi, z);
@@ -312,12 +430,13 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
         sheet.mark_row(&prev, false, Kind::Fiber(1.0));
         for j in 1..=rows {
             let sigma = j as f64 / rows as f64;
-            let point = |lam: f64| {
-                let f = (PI * lam).sin();
-                let r = r_a - sigma * (r_a - r_e) * f;
-                at(r, psi_a + lam * span, sigma * (height - dip * f))
-            };
-            let pts = resample(point, step);
+            let pts = resample(
+                |lam| {
+                    let (r, l, z) = point(sigma, lam);
+                    at(r, psi_a + l * span, z)
+                },
+                step,
+            );
             let mut row = vec![left[j]];
             row.extend(pb.extend(pts[1..pts.len() - 1].iter().copied()));
             row.push(right[j]);
@@ -330,9 +449,49 @@ fn open_valve(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, HeartErr
         sheet.mark_row(right, false, Kind::Fiber(1.0));
         pb.sheets.push(sheet);
     }
-    Ok(AorticBuild {
+    AorticBuild {
         part: pb,
         ring,
         posts,
-    })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The open build's cusps cannot close without stretching: for every orifice of at least
+    /// 0.2 ring radii, every `free_edge_slack` and every post height up to 3 ring radii that
+    /// keeps the free edge above the ring, no centre height `z_c` is reached both by the
+    /// cusp's middle (`hypot(r_a, z_c) <= reach`) and by the halves of its free edge from the
+    /// posts (`hypot(r_a, H - z_c) <= length / 2`).
+    #[test]
+    fn cusps_built_open_cannot_reach_the_centre() {
+        let r_a = 1.0;
+        let mut closest = f64::NEG_INFINITY;
+        for i in 0..8 {
+            let r_e = (0.2 + 0.1 * i as f64) * r_a;
+            for j in 0..=4 {
+                let slack = 0.25 * j as f64;
+                let dip = free_edge_dip(r_a, r_e, slack);
+                let half = 0.5
+                    * curve_length(|lam| {
+                        let (f, psi) = ((PI * lam).sin(), lam * 2.0 * PI / 3.0);
+                        let r = r_a - (r_a - r_e) * f;
+                        [r * psi.cos(), r * psi.sin(), -dip * f]
+                    });
+                for k in 1..=15 {
+                    let height = 0.2 * k as f64 * r_a;
+                    let reach = (r_a - r_e).hypot(height - dip);
+                    if dip >= height || reach < r_a || half < r_a {
+                        continue;
+                    }
+                    let highest = (reach * reach - r_a * r_a).sqrt();
+                    let lowest = height - (half * half - r_a * r_a).sqrt();
+                    closest = closest.max(highest - lowest);
+                }
+            }
+        }
+        assert!(closest < -0.1 * r_a, "the closest margin is {closest}");
+    }
 }

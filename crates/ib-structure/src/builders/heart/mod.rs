@@ -67,7 +67,10 @@
 //!   `belly_depth` ring radii. Or (`open_radius > 0`) built open: the cusps stand in the
 //!   aorta, their free edges hanging between three commissure posts on the aortic wall
 //!   (`cusp_height` ring radii up) around a central orifice of `open_radius` ring radii, with
-//!   a pocket behind each cusp that the backflow fills to close it (see `aortic`).
+//!   a pocket behind each cusp that the backflow fills to close it (see `aortic`). Or
+//!   (`coaptation_drop > 0`) built closed on the same posts: the free edges fall straight
+//!   from the posts to apexes near the centre `coaptation_drop` ring radii below them, face
+//!   to face with their neighbours', long enough to open against the wall.
 //!   `commissure_angle` turns the cusps about the ring's axis.
 //! - **Aorta and pulmonary veins.** Vertical tubes (the aorta of the aortic ring's radius,
 //!   `count` veins on the roof) with flat caps: blind ends where the sink and the sources go.

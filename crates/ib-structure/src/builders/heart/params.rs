@@ -245,6 +245,11 @@ pub struct AorticValveParams {
     /// to reach the centre and back, as a fraction in `[0, 1]` (unused when the cusps are built
     /// closed). More slack dips the free edge deeper, so it may need a larger `cusp_height`.
     pub free_edge_slack: f64,
+    /// 0 (the default): unused. Above 0: the cusps are built closed on commissure posts
+    /// `cusp_height` ring radii up, their free edges falling from the posts to meet near the
+    /// centre (the apexes `coaptation_gap` spacings apart) this many ring radii below them
+    /// (see the builder's `aortic` module); in `(0, cusp_height)`, and not with `open_radius`.
+    pub coaptation_drop: f64,
     /// Circumferential fiber membrane stiffness, dyn/cm.
     pub fiber_stiffness: f64,
     /// Radial membrane stiffness, dyn/cm.
@@ -432,6 +437,7 @@ impl Default for LeftHeartParams {
                 cusp_height: 1.5,
                 commissure_angle: 0.0,
                 free_edge_slack: 0.01,
+                coaptation_drop: 0.0,
                 fiber_stiffness: 2.0e6,
                 cross_stiffness: 5.0e5,
                 fiber_law: SpringLaw::Cable,

@@ -260,6 +260,19 @@ impl LeftHeartParams {
             av.free_edge_slack,
             "a number in [0, 1]",
         )?;
+        require(
+            av.coaptation_drop == 0.0
+                || (av.coaptation_drop > 0.0 && av.coaptation_drop < av.cusp_height),
+            "aortic_valve.coaptation_drop",
+            av.coaptation_drop,
+            "0 (unused) or a number in (0, cusp_height)",
+        )?;
+        require(
+            av.coaptation_drop == 0.0 || av.open_radius == 0.0,
+            "aortic_valve.coaptation_drop",
+            av.coaptation_drop,
+            "0 when the cusps are built open (open_radius > 0)",
+        )?;
         within(
             "aortic_valve.commissure_angle",
             av.commissure_angle,
