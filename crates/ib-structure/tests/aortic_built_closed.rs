@@ -17,29 +17,12 @@ fn closed(drop: f64) -> LeftHeartParams {
     p
 }
 
-/// Each cusp's free edge, as the boundary edges of its sheet off the wall, in order from one
-/// post to the other (the ring and the commissure lines lie on the wall, at the ring radius).
+/// Each cusp's free edge as a path of points, from one post to the other.
 fn free_edges(h: &LeftHeart) -> Vec<Vec<[f64; 3]>> {
-    let ring = &h.landmarks.aortic_ring;
-    let (r_a, c) = (ring.radius, ring.center);
-    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
     let x = h.aortic_valve.structure.points();
-    h.aortic_valve
-        .sheets
-        .iter()
-        .map(|sheet| {
-            let mut count = std::collections::HashMap::new();
-            for t in &sheet.triangles {
-                for i in 0..3 {
-                    let (a, b) = (t[i], t[(i + 1) % 3]);
-                    *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
-                }
-            }
-            let edges: Vec<[usize; 2]> = count
-                .into_iter()
-                .filter(|(e, n)| *n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
-                .map(|(e, _)| e)
-                .collect();
+    aortic_free_edges(h)
+        .into_iter()
+        .map(|edges| {
             // Walk the chain from an end that appears once.
             let mut degree = std::collections::HashMap::new();
             for e in &edges {

@@ -479,30 +479,12 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
     assert!(err.contains("aortic_valve.cusp_height"), "{err}");
 }
 
-/// The free-edge length of each aortic cusp built open: its boundary edges off the wall (the
-/// ring and the commissure lines lie on it, at the ring radius).
+/// The free-edge length of each aortic cusp built open.
 fn open_free_edges(h: &LeftHeart) -> Vec<f64> {
-    let ring = &h.landmarks.aortic_ring;
-    let (r_a, c) = (ring.radius, ring.center);
-    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
     let x = h.aortic_valve.structure.points();
-    h.aortic_valve
-        .sheets
+    aortic_free_edges(h)
         .iter()
-        .map(|sheet| {
-            let mut count = std::collections::HashMap::new();
-            for t in &sheet.triangles {
-                for i in 0..3 {
-                    let (a, b) = (t[i], t[(i + 1) % 3]);
-                    *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
-                }
-            }
-            count
-                .iter()
-                .filter(|(e, n)| **n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
-                .map(|(e, _)| dist(x[e[0]], x[e[1]]))
-                .sum()
-        })
+        .map(|edges| edges.iter().map(|e| dist(x[e[0]], x[e[1]])).sum())
         .collect()
 }
 

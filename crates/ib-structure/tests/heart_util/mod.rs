@@ -123,3 +123,33 @@ pub fn assert_links_within(part: &HeartPart, limit: f64) {
         }
     }
 }
+
+/// The free edge of each aortic cusp: the boundary edges of its sheet (edges of one
+/// triangle) with a point off the wall (the ring and the commissure lines lie on it, at the
+/// ring radius), as point-index pairs.
+pub fn aortic_free_edges(h: &LeftHeart) -> Vec<Vec<[usize; 2]>> {
+    let ring = &h.landmarks.aortic_ring;
+    let (r_a, c) = (ring.radius, ring.center);
+    let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
+    let x = h.aortic_valve.structure.points();
+    h.aortic_valve
+        .sheets
+        .iter()
+        .map(|sheet| {
+            let mut count = std::collections::HashMap::new();
+            for t in &sheet.triangles {
+                for i in 0..3 {
+                    let (a, b) = (t[i], t[(i + 1) % 3]);
+                    *count.entry([a.min(b), a.max(b)]).or_insert(0) += 1;
+                }
+            }
+            let mut edges: Vec<[usize; 2]> = count
+                .into_iter()
+                .filter(|(e, n)| *n == 1 && e.iter().any(|&i| radial(x[i]) < r_a - 1e-6))
+                .map(|(e, _)| e)
+                .collect();
+            edges.sort_unstable();
+            edges
+        })
+        .collect()
+}
