@@ -5,7 +5,7 @@
 mod heart_util;
 
 use heart_util::*;
-use ib_structure::builders::heart::{LeftHeart, LeftHeartParams, PartId, left_heart};
+use ib_structure::builders::heart::{LeftHeart, LeftHeartParams, left_heart};
 
 /// The shipped case's aortic root (sinuses, posts 2.2 ring radii up) with the cusps built
 /// closed, meeting `drop` ring radii below the posts.
@@ -57,20 +57,7 @@ fn cusps_built_closed_cover_the_ring_and_meet_below_the_posts() {
     let (r_a, c) = (ring.radius, ring.center);
     let height = 2.2 * r_a;
     assert_links_within(&h.aortic_valve, 1.05 * s);
-    // The ring and the three posts are copies of the aorta's points.
-    let joint = h
-        .joints
-        .iter()
-        .find(|j| j.parts == [PartId::AorticValve, PartId::Aorta])
-        .unwrap();
-    assert_eq!(joint.pairs.len(), ring.valve.len() + 3);
-    let (x, ao) = (
-        h.aortic_valve.structure.points(),
-        h.aorta.structure.points(),
-    );
-    for &[i, j] in &joint.pairs {
-        assert_eq!(x[i], ao[j]);
-    }
+    assert_posts_copy_the_aorta(&h);
     // Seen from the aorta, the cusps cover the ring's disc: every cell of a fine raster of
     // it holds a point of a cusp within 1.5 spacings (the open build leaves its orifice).
     let covered = |h: &LeftHeart| {
@@ -149,7 +136,7 @@ fn cusps_built_closed_cover_the_ring_and_meet_below_the_posts() {
     }
     // The cusps keep inside the wall and above the ring.
     let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
-    for &q in x {
+    for &q in h.aortic_valve.structure.points() {
         assert!(radial(q) <= r_a + 1e-9, "{q:?}");
         assert!(q[2] >= c[2] - 0.4 * r_a - 1e-9, "{q:?}");
     }

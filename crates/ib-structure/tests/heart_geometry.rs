@@ -434,17 +434,7 @@ fn aortic_cusps_built_open_stand_in_the_aorta_around_an_orifice() {
     let (r_a, c) = (ring.radius, ring.center);
     let x = h.aortic_valve.structure.points();
     assert_links_within(&h.aortic_valve, 1.05 * s);
-    // The ring and the three commissure posts are copies of the aorta's points.
-    let joint = h
-        .joints
-        .iter()
-        .find(|j| j.parts == [PartId::AorticValve, PartId::Aorta])
-        .unwrap();
-    assert_eq!(joint.pairs.len(), ring.valve.len() + 3);
-    let ao = h.aorta.structure.points();
-    for &[i, j] in &joint.pairs {
-        assert_eq!(x[i], ao[j]);
-    }
+    assert_posts_copy_the_aorta(&h);
     // Above the ring, inside the aorta, around an orifice of 0.6 r_a.
     let radial = |q: [f64; 3]| (q[0] - c[0]).hypot(q[1] - c[1]);
     let mut r_min = f64::INFINITY;

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 use std::sync::OnceLock;
 
 use ib_structure::TimeFunction;
-use ib_structure::builders::heart::{HeartPart, LeftHeart, LeftHeartParams, left_heart};
+use ib_structure::builders::heart::{HeartPart, LeftHeart, LeftHeartParams, PartId, left_heart};
 
 /// The default heart (spacing 0.125 cm, for h = 0.25 cm on 64^3 over 16 cm), built once.
 pub fn heart() -> &'static LeftHeart {
@@ -152,4 +152,23 @@ pub fn aortic_free_edges(h: &LeftHeart) -> Vec<Vec<[usize; 2]>> {
             edges
         })
         .collect()
+}
+
+/// The aortic valve's ring and its three commissure posts are copies of the aorta's points,
+/// joined to them.
+#[track_caller]
+pub fn assert_posts_copy_the_aorta(h: &LeftHeart) {
+    let joint = h
+        .joints
+        .iter()
+        .find(|j| j.parts == [PartId::AorticValve, PartId::Aorta])
+        .unwrap();
+    assert_eq!(joint.pairs.len(), h.landmarks.aortic_ring.valve.len() + 3);
+    let (x, ao) = (
+        h.aortic_valve.structure.points(),
+        h.aorta.structure.points(),
+    );
+    for &[i, j] in &joint.pairs {
+        assert_eq!(x[i], ao[j]);
+    }
 }
