@@ -380,7 +380,7 @@ fn closed_on_posts(p: &LeftHeartParams, lay: &Layout) -> Result<AorticBuild, Hea
 
 /// Three cusps between commissure lines on the wall, from the ring up to posts on tube row
 /// `top`, with rows `reach / limit` (rounded up) apart. `point(sigma, lam)` gives row
-/// `sigma`'s point `lam` of cusp `k` as (radius, fraction of the cusp's 120 degrees from its
+/// `sigma`'s point `lam` of every cusp as (radius, fraction of the cusp's 120 degrees from its
 /// first commissure, height); rows 0 and the commissure lines (`lam` 0 and 1) lie on the wall.
 fn cusps_on_posts(
     p: &LeftHeartParams,
