@@ -1,6 +1,7 @@
 //! Cavities: volumes enclosed by closed triangle lists over a structure's points (a heart
 //! chamber bounded by its wall, its valve rings and its vessel openings), the diagnostics
-//! columns `v_NAME`.
+//! columns `v_NAME`. The simulation also integrates, per cavity, the volume the uniform
+//! external sink adds inside it (`vs_NAME`, [`crate::Simulation::cavity_sink_volume`]).
 //!
 //! The volume is the divergence-theorem sum `sum (X_a . (X_b x X_c)) / 6` over the outward
 //! triangles at the points' current positions; the triangles need not be a face list of the

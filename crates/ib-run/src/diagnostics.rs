@@ -12,7 +12,8 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 /// ([`crate::loads`]): `p_NAME` per gauge (pressure relative to the reference, the last one
 /// computed: `p^{n+1/2}` after step `n`), `q_NAME` per meter (flux of `u^n`), `vq_NAME` per
 /// meter (the volume through it since t = 0, trapezoidal over every step), `v_NAME` per
-/// cavity ([`crate::cavity`]), `s_NAME` per source (the strength of the last step) and
+/// cavity ([`crate::cavity`]), `vs_NAME` per cavity (the volume the uniform external sink
+/// added inside it since t = 0, [`Simulation::cavity_sink_volume`]), `s_NAME` per source (the strength of the last step) and
 /// `pc_NAME` per Windkessel (`P_c`).
 pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     let mut c: Vec<String> = [
@@ -44,6 +45,7 @@ pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     c.extend(sim.meters().iter().map(|m| format!("q_{}", m.name)));
     c.extend(sim.meters().iter().map(|m| format!("vq_{}", m.name)));
     c.extend(sim.cavities().iter().map(|v| format!("v_{}", v.name)));
+    c.extend(sim.cavities().iter().map(|v| format!("vs_{}", v.name)));
     for s in sim.sources() {
         c.push(format!("s_{}", s.name));
         if s.windkessel_pressure().is_some() {
@@ -81,6 +83,7 @@ pub fn row<const D: usize>(sim: &Simulation<D>) -> Vec<f64> {
     r.extend((0..sim.meters().len()).map(|k| sim.meter_flux(k)));
     r.extend((0..sim.meters().len()).map(|k| sim.meter_volume(k)));
     r.extend((0..sim.cavities().len()).map(|k| sim.cavity_volume(k)));
+    r.extend((0..sim.cavities().len()).map(|k| sim.cavity_sink_volume(k)));
     for s in sim.sources() {
         r.push(s.strength());
         r.extend(s.windkessel_pressure());

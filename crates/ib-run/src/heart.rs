@@ -19,9 +19,12 @@
 //! radius instead of one point.
 //!
 //! Volume bookkeeping: the cavity `lv` is closed over the two ring loops, so
-//! `v_lv(t) - v_lv(0) = vq_mitral(t) - vq_aortic(t)` up to the flow through the wall between
-//! its points (the IB leak) and the difference between the meters' fans and the cavity's fans
-//! over the same loops.
+//! `v_lv(t) - v_lv(0) = vq_mitral(t) - vq_aortic(t) + vs_lv(t)` up to the flow through the
+//! wall between its points (the IB leak) and the difference between the meters' fans and the
+//! cavity's fans over the same loops. `vs_lv` is the uniform external sink's share: the sink
+//! acts in every cell, inside the chambers too, so while the veins bring in more than the
+//! aorta takes (total strength `S > 0`) it draws `S v_lv / V_domain` out of the ventricle
+//! (2.5% of `S` for 100 mL in the 16 cm box; see [`crate::Simulation::cavity_sink_volume`]).
 
 use crate::build::BuildError;
 use crate::case::{Case, GaugeSpec, HeartSpec, MeterSpec, SourceSpec};

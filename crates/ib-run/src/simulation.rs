@@ -161,6 +161,9 @@ pub struct Simulation<const D: usize> {
     /// The flux of each meter at the current time (the left end of the next trapezoid).
     meter_fluxes: Vec<f64>,
     cavities: Vec<Cavity>,
+    /// `int_0^t s_ext V_k dt` of each cavity: the volume the uniform external sink (density
+    /// `s_ext = -sum_k Q_k / V_domain`) has added inside it (trapezoidal in time, every step).
+    cavity_sink_volumes: Vec<f64>,
     /// Some source law reads the pressure: it is computed every step.
     pressure_every_step: bool,
     /// Whether the solver was last asked to compute the pressure.
@@ -263,6 +266,7 @@ impl<const D: usize> Simulation<D> {
         Self {
             meter_volumes: vec![0.0; meter_fluxes.len()],
             meter_fluxes,
+            cavity_sink_volumes: vec![0.0; s.cavities.len()],
             cavities: s.cavities,
             weight_balance,
             rho0,
@@ -416,6 +420,15 @@ impl<const D: usize> Simulation<D> {
         let (dt, t_half) = (self.dt, self.t + 0.5 * self.dt);
         let grid = &self.grid;
         let kernel = self.kernel;
+        // The cavities' volumes at t^n, for the external sink's share inside them.
+        let sink_in_cavities = self.work.source.is_some() && !self.cavities.is_empty();
+        let cavities_before: Vec<f64> = if sink_in_cavities {
+            (0..self.cavities.len())
+                .map(|k| self.cavities[k].volume(&self.bodies))
+                .collect()
+        } else {
+            Vec::new()
+        };
         // 1. Half step of the Lagrangian points with J(X^n) u^n.
         let moving = !self.bodies.is_empty() || !self.tracers.is_idle();
         let bounded = !grid.is_periodic();
@@ -485,6 +498,7 @@ impl<const D: usize> Simulation<D> {
         }
         // 3. Sources at the half step, balanced by a uniform external sink; pressure laws read
         //    the lagged pressure p^{n-1/2} relative to the mean (see `crate::loads`).
+        let mut sink = 0.0;
         if let Some(s) = self.work.source.as_mut() {
             let _s = tracing::trace_span!("sources").entered();
             s.fill(0.0);
@@ -505,7 +519,7 @@ impl<const D: usize> Simulation<D> {
                 total += q;
                 src.spread(kernel, grid, q, s);
             }
-            let sink = total / (grid.cell_count() as f64 * grid.cell_volume());
+            sink = total / (grid.cell_count() as f64 * grid.cell_volume());
             for v in s.as_mut_slice() {
                 *v -= sink;
             }
@@ -554,6 +568,10 @@ impl<const D: usize> Simulation<D> {
             let q = m.flux(kernel, &self.grid, &self.fluid.u, &self.bodies);
             self.meter_volumes[k] += 0.5 * dt * (self.meter_fluxes[k] + q);
             self.meter_fluxes[k] = q;
+        }
+        for (k, v0) in cavities_before.iter().enumerate() {
+            let v1 = self.cavities[k].volume(&self.bodies);
+            self.cavity_sink_volumes[k] -= 0.5 * dt * sink * (v0 + v1);
         }
         self.last_info = Some(info);
         Ok(info)

@@ -123,6 +123,7 @@ pub fn reserved(case: &Case) -> (HashSet<String>, HashSet<String>) {
     }
     for v in CAVITIES {
         columns.insert(format!("v_{v}"));
+        columns.insert(format!("vs_{v}"));
     }
     let mut sources = vec![SINK.to_string()];
     sources.extend((0..spec.params.pulmonary_veins.count).map(vein_source));

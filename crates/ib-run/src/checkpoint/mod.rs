@@ -1,7 +1,7 @@
 //! Checkpoints: the complete evolving state of a run, in a versioned, checksummed binary file
 //! from which a run continues bit-identically.
 //!
-//! # File format (version 1)
+//! # File format (version 2)
 //!
 //! ```text
 //! offset  size  field
@@ -30,7 +30,7 @@
 //! (`N(u^{n-1})`, `dt_prev`); every body's `X^n` and last half-step positions, with their
 //! penalty ghosts `(Y^n, V^n)`; the tracer markers, the next burst of each release and the
 //! dropped count; every source's last two strengths and Windkessel pressure; every meter's
-//! current flux and integrated volume; the last step report and stage counts; and, for the
+//! current flux and integrated volume; every cavity's external-sink volume; the last step report and stage counts; and, for the
 //! driver, the diagnostics rows written so far and the checkpoint interval. Nothing else
 //! evolves: force models and time functions are pure functions of `(X, t)` (their clock is
 //! `t = step dt`), the solvers keep no state between steps that changes their results, and
@@ -54,7 +54,7 @@ pub const CHECKPOINT_FILE: &str = "checkpoint.ibck";
 pub const CASE_FILE: &str = "case.ron";
 
 /// The format version this build writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 const MAGIC: [u8; 8] = *b"ib-ckpt\0";
 const HEADER_LEN: usize = 40;
@@ -337,11 +337,11 @@ mod tests {
     fn another_version_dimension_or_case_is_refused_by_name() {
         let c = sample();
         let mut bytes = c.to_bytes();
-        bytes[8] = 2;
+        bytes[8] = 3;
         let crc = crc32fast::hash(&bytes[..36]);
         bytes[36..40].copy_from_slice(&crc.to_le_bytes());
         let e = Checkpoint::from_bytes(&bytes).unwrap_err().to_string();
-        assert!(e.contains("version 2") && e.contains("version 1"), "{e}");
+        assert!(e.contains("version 3") && e.contains("version 2"), "{e}");
         let e = c.check_identity(3, 0xfeed).unwrap_err().to_string();
         assert!(e.contains("2D run, the case is 3D"), "{e}");
         let e = c.check_identity(2, 0xbeef).unwrap_err().to_string();

@@ -87,6 +87,21 @@ impl<const D: usize> Simulation<D> {
         self.cavities[k].volume(&self.bodies)
     }
 
+    /// The volume the uniform external sink has added inside cavity `k` since t = 0 (negative
+    /// while the sources' total is positive): `int_0^t s_ext(t') V_k(t') dt'`, with the sink's
+    /// density `s_ext = -sum Q / V_domain` of each step and the cavity's volume at its two
+    /// ends (trapezoidal). Zero without sources. With it the budget of a cavity closed over
+    /// ring meters is `V_k(t) - V_k(0) = (metered volumes in - out) + this` up to the flow
+    /// through its walls (see [`crate::heart`]); a point source inside the cavity would add
+    /// its own strength, which this does not count.
+    ///
+    /// # Panics
+    /// If there is no cavity `k`.
+    #[track_caller]
+    pub fn cavity_sink_volume(&self, k: usize) -> f64 {
+        self.cavity_sink_volumes[k]
+    }
+
     /// How many steps asked the solver for the pressure: at outputs, or every step when a
     /// source law reads it. (The multigrid solver computes it every step anyway; the periodic
     /// FFT solver skips it when not asked.)

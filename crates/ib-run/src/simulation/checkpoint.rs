@@ -81,6 +81,7 @@ impl<const D: usize> Simulation<D> {
         }
         e.f64s("meters.flux", &self.meter_fluxes);
         e.f64s("meters.volume", &self.meter_volumes);
+        e.f64s("cavities.sink_volume", &self.cavity_sink_volumes);
     }
 
     /// Reads back what [`save_state`](Self::save_state) wrote into a simulation built from
@@ -168,6 +169,7 @@ impl<const D: usize> Simulation<D> {
         }
         r.f64s_into("meters.flux", &mut self.meter_fluxes)?;
         r.f64s_into("meters.volume", &mut self.meter_volumes)?;
+        r.f64s_into("cavities.sink_volume", &mut self.cavity_sink_volumes)?;
         Ok(())
     }
 }

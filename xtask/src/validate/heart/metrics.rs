@@ -46,12 +46,16 @@ pub fn regurgitant_fraction(beat: [f64; 2]) -> f64 {
     }
 }
 
-/// The largest `|(V(t) - V(0)) - (vq_mitral(t) - vq_aortic(t))|` over the run: what the
-/// cavity gained that did not come through the valves (leak through the wall, meter error).
+/// The largest `|(V(t) - V(0)) - (vq_mitral(t) - vq_aortic(t) + vs_lv(t))|` over the run:
+/// what the cavity gained that came neither through the valves nor from the uniform external
+/// sink inside it (leak through the wall, meter error).
 pub fn bookkeeping_gap(rec: &Record) -> f64 {
     let v0 = rec.v_lv[0];
     (0..rec.t.len())
-        .map(|i| ((rec.v_lv[i] - v0) - (rec.vq_mitral[i] - rec.vq_aortic[i])).abs())
+        .map(|i| {
+            let budget = rec.vq_mitral[i] - rec.vq_aortic[i] + rec.vs_lv[i];
+            ((rec.v_lv[i] - v0) - budget).abs()
+        })
         .fold(0.0, f64::max)
 }
 
@@ -98,6 +102,7 @@ mod tests {
             r.p_lv.push((50.0 + 40.0 * w.sin()) * MMHG);
             r.vq_mitral.push(0.0);
             r.vq_aortic.push(-30.0 * w.cos() + 30.0);
+            r.vs_lv.push(0.0);
         }
         r
     }
@@ -121,6 +126,18 @@ mod tests {
         let n = r.v_lv.len();
         r.v_lv[n - 1] += 2.0;
         assert!((bookkeeping_gap(&r) - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bookkeeping_counts_the_external_sink_inside_the_cavity() {
+        let mut r = ellipse(0.8, 100, 1);
+        let n = r.v_lv.len();
+        // The sink drew 1.5 mL from the cavity by the end: a cavity 1.5 mL smaller is no gap,
+        // one that kept its volume is.
+        r.vs_lv[n - 1] = -1.5;
+        assert!((bookkeeping_gap(&r) - 1.5).abs() < 1e-9);
+        r.v_lv[n - 1] -= 1.5;
+        assert!(bookkeeping_gap(&r) < 1e-9);
     }
 
     #[test]

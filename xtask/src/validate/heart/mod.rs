@@ -11,8 +11,9 @@
 //!   volume through each valve, the largest over the beats after the first, < 0.10 (the
 //!   valves really close);
 //! - `volume_bookkeeping_error`: the largest gap over the run between the cavity's volume
-//!   change and the volume through the valves, relative to the last beat's stroke volume,
-//!   < 2%;
+//!   change and the volume through the valves plus the uniform external sink's share inside
+//!   the cavity (`vs_lv`; the sink acts in every cell), relative to the last beat's stroke
+//!   volume, < 2%;
 //! - `pv_loop_closure`: how far the last beat's pressure–volume loop is from closing
 //!   (relative to its volume and pressure ranges), < 5%; `stroke_work`, its area, > 0.
 //!
@@ -187,7 +188,7 @@ fn quick_metrics(rec: &Record) -> Vec<Metric> {
             bookkeeping_gap(rec) / edv,
             Check::AbsAtMost(0.01),
             format!(
-                "largest |dV_lv - (V_mitral - V_aortic)| relative to the cavity's {edv:.1} mL (1% of it is 2% of a stroke at EF 0.5)"
+                "largest |dV_lv - (V_mitral - V_aortic + V_sink)| (V_sink: the uniform external sink inside the cavity) relative to the cavity's {edv:.1} mL (1% of it is 2% of a stroke at EF 0.5)"
             ),
         ),
     ]
@@ -256,7 +257,7 @@ fn full_metrics(rec: &Record, period: f64) -> anyhow::Result<Vec<Metric>> {
             "volume_bookkeeping_error",
             bookkeeping_gap(rec) / sv,
             Check::AbsAtMost(0.02),
-            "largest |dV_lv - (V_mitral - V_aortic)| over the run, relative to the last stroke volume",
+            "largest |dV_lv - (V_mitral - V_aortic + V_sink)| over the run (V_sink: the uniform external sink inside the cavity), relative to the last stroke volume",
         ),
         Metric::new(
             "pv_loop_closure",

@@ -73,6 +73,8 @@ pub struct Record {
     pub vq_mitral: Vec<f64>,
     /// Volume through the aortic valve.
     pub vq_aortic: Vec<f64>,
+    /// Volume the uniform external sink added inside the ventricle since t = 0, mL.
+    pub vs_lv: Vec<f64>,
     /// Per beat: forward and backward volumes through the mitral valve, mL.
     pub mitral_beats: Vec<[f64; 2]>,
     /// Per beat: forward and backward volumes through the aortic valve, mL.
@@ -192,6 +194,7 @@ pub fn run(base: &Case, v: &Variant, period: f64, out: &Path) -> anyhow::Result<
         rec.q_aortic.push(sim.meter_flux(ai));
         rec.vq_mitral.push(sim.meter_volume(mi));
         rec.vq_aortic.push(sim.meter_volume(ai));
+        rec.vs_lv.push(sim.cavity_sink_volume(0));
     };
     sample(&sim, &mut rec);
     run_built_with(sim, &opts, &mut Silent, |sim| {
