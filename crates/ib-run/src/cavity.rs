@@ -32,11 +32,6 @@ impl Cavity {
         if D != 3 {
             return f64::NAN;
         }
-        let x: Vec<[f64; 3]> = bodies[self.structure]
-            .x
-            .iter()
-            .map(|p| std::array::from_fn(|d| p[d]))
-            .collect();
-        closed_surface_volume(&x, &self.triangles)
+        closed_surface_volume(&bodies[self.structure].x, &self.triangles)
     }
 }

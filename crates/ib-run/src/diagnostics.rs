@@ -13,8 +13,8 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 /// computed: `p^{n+1/2}` after step `n`), `q_NAME` per meter (flux of `u^n`), `vq_NAME` per
 /// meter (the volume through it since t = 0, trapezoidal over every step), `v_NAME` per
 /// cavity ([`crate::cavity`]), `vs_NAME` per cavity (the volume the uniform external sink
-/// added inside it since t = 0, [`Simulation::cavity_sink_volume`]), `s_NAME` per source (the strength of the last step) and
-/// `pc_NAME` per Windkessel (`P_c`).
+/// added inside it since t = 0, [`Simulation::cavity_sink_volume`]), `s_NAME` per source
+/// (the strength of the last step) and `pc_NAME` per Windkessel (`P_c`).
 pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     let mut c: Vec<String> = [
         "step",

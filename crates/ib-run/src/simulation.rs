@@ -142,6 +142,8 @@ struct Workspace<const D: usize> {
     u_old: FaceVector<D>,
     source: Option<CellField<D>>,
     density: Option<FaceVector<D>>,
+    /// The cavities' volumes at the start of the step (for the external sink's share).
+    cavity_volumes: Vec<f64>,
 }
 
 /// A running simulation: grid, fluid, bodies, tracers, sources and the clock.
@@ -240,6 +242,7 @@ impl<const D: usize> Simulation<D> {
             u_old: FaceVector::zeros(&s.grid),
             source: (!s.sources.is_empty()).then(|| CellField::zeros(&s.grid)),
             density: s.plan.spread_mass.then(|| FaceVector::zeros(&s.grid)),
+            cavity_volumes: vec![0.0; s.cavities.len()],
         };
         let boundary_velocity =
             (!s.inflow.is_empty()).then(|| ib_ns::BoundaryVelocity::zeros(&s.grid));
@@ -422,13 +425,11 @@ impl<const D: usize> Simulation<D> {
         let kernel = self.kernel;
         // The cavities' volumes at t^n, for the external sink's share inside them.
         let sink_in_cavities = self.work.source.is_some() && !self.cavities.is_empty();
-        let cavities_before: Vec<f64> = if sink_in_cavities {
-            (0..self.cavities.len())
-                .map(|k| self.cavities[k].volume(&self.bodies))
-                .collect()
-        } else {
-            Vec::new()
-        };
+        if sink_in_cavities {
+            for (v, c) in self.work.cavity_volumes.iter_mut().zip(&self.cavities) {
+                *v = c.volume(&self.bodies);
+            }
+        }
         // 1. Half step of the Lagrangian points with J(X^n) u^n.
         let moving = !self.bodies.is_empty() || !self.tracers.is_idle();
         let bounded = !grid.is_periodic();
@@ -569,9 +570,12 @@ impl<const D: usize> Simulation<D> {
             self.meter_volumes[k] += 0.5 * dt * (self.meter_fluxes[k] + q);
             self.meter_fluxes[k] = q;
         }
-        for (k, v0) in cavities_before.iter().enumerate() {
-            let v1 = self.cavities[k].volume(&self.bodies);
-            self.cavity_sink_volumes[k] -= 0.5 * dt * sink * (v0 + v1);
+        if sink_in_cavities {
+            let before = &self.work.cavity_volumes;
+            for (k, c) in self.cavities.iter().enumerate() {
+                let v1 = c.volume(&self.bodies);
+                self.cavity_sink_volumes[k] -= 0.5 * dt * sink * (before[k] + v1);
+            }
         }
         self.last_info = Some(info);
         Ok(info)

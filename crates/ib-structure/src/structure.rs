@@ -222,11 +222,14 @@ fn surface_volume<const D: usize>(x: &[[f64; D]], triangles: &[[usize; 3]]) -> f
 /// the points. For a surface that is not closed the result depends on the origin and means
 /// nothing.
 ///
+/// Generic in `D` so that a simulation's `[[f64; D]]` positions need no copy; meaningful for
+/// `D = 3` only (lower-dimensional points count as lying in the plane `z = 0`: volume 0).
+///
 /// # Panics
 ///
 /// If a triangle refers to a point outside `x`.
 #[track_caller]
-pub fn closed_surface_volume(x: &[[f64; 3]], triangles: &[[usize; 3]]) -> f64 {
+pub fn closed_surface_volume<const D: usize>(x: &[[f64; D]], triangles: &[[usize; 3]]) -> f64 {
     surface_volume(x, triangles)
 }
 

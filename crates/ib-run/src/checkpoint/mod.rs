@@ -30,11 +30,12 @@
 //! (`N(u^{n-1})`, `dt_prev`); every body's `X^n` and last half-step positions, with their
 //! penalty ghosts `(Y^n, V^n)`; the tracer markers, the next burst of each release and the
 //! dropped count; every source's last two strengths and Windkessel pressure; every meter's
-//! current flux and integrated volume; every cavity's external-sink volume; the last step report and stage counts; and, for the
-//! driver, the diagnostics rows written so far and the checkpoint interval. Nothing else
-//! evolves: force models and time functions are pure functions of `(X, t)` (their clock is
-//! `t = step dt`), the solvers keep no state between steps that changes their results, and
-//! the per-step workspaces are overwritten before they are read. The time loop after a
+//! current flux and integrated volume; every cavity's external-sink volume; the last step
+//! report and stage counts; and, for the driver, the diagnostics rows written so far and the
+//! checkpoint interval. Nothing else evolves: force models and time functions are pure
+//! functions of `(X, t)` (their clock is `t = step dt`), the solvers keep no state between
+//! steps that changes their results, and the per-step workspaces are overwritten before they
+//! are read. The time loop after a
 //! restart therefore executes the same floating-point operations on the same bits as the
 //! uninterrupted run.
 
