@@ -1,5 +1,6 @@
 //! The mitral valve built closed (`mitral_valve.coaptation_arc > 0`): the leaflets cover the
-//! ring, their lips face each other a spacing apart, and the valve carries no force as built.
+//! ring, their lips face each other a spacing apart, and the valve carries no force as built;
+//! with `chordae_slack` the chordae hold only once stretched past it.
 
 mod heart_util;
 
@@ -217,4 +218,63 @@ fn the_chordae_of_a_valve_built_closed_are_taut_as_built() {
     // Measured: 2.64 erg of the 3.0 bound closed, 0.13 erg for the funnel.
     let open = chordae_energy(&LeftHeartParams::default(), dz);
     assert!(open < 0.1 * shut, "funnel {open} erg, closed {shut} erg");
+}
+
+#[test]
+fn slack_chordae_hold_only_once_stretched_past_their_slack() {
+    // Chordae 10% longer than built (~0.2-0.3 cm on chordae ~2-3 cm long): tips 0.05 cm
+    // down leave every one slack; tips 1 cm down stretch them. A tip moved by `dz` lengthens
+    // a chorda by `e <= dz`, which stores `(K / 2) e^2` at rest as built and `(K / 2) (e - 0.1
+    // L)^2` with the slack: less by a factor `(1 - 0.1 L / e)^2 <= (1 - 0.1 L_min / dz)^2`.
+    let mut slack = closed();
+    slack.mitral_valve.chordae_slack = 0.1;
+    let taut = closed();
+    let near = chordae_energy(&slack, 0.05);
+    let reference = chordae_energy(&taut, 0.05);
+    assert!(reference > 0.0, "{reference} erg");
+    assert!(
+        near.abs() < 1e-9 * reference,
+        "{near} erg against {reference}"
+    );
+    let h = left_heart(&taut).unwrap();
+    let x = h.mitral_valve.structure.points();
+    let l_min = h
+        .mitral_valve
+        .chordae
+        .iter()
+        .map(|c| dist(x[c[0]], x[c[1]]))
+        .fold(f64::INFINITY, f64::min);
+    let dz = 1.0;
+    let bound = (1.0 - 0.1 * l_min / dz).powi(2);
+    let far = chordae_energy(&slack, dz);
+    let far_taut = chordae_energy(&taut, dz);
+    assert!(
+        far > 0.0 && far <= bound * far_taut * (1.0 + 1e-9),
+        "{far} erg, at rest as built {far_taut}, bound {bound} (shortest chorda {l_min} cm)"
+    );
+}
+
+#[test]
+fn chordae_slack_is_refused_out_of_range_or_off_the_closed_cable_build() {
+    for bad in [-0.1, 0.6, f64::NAN] {
+        let mut p = closed();
+        p.mitral_valve.chordae_slack = bad;
+        let err = left_heart(&p).unwrap_err().to_string();
+        assert!(err.contains("mitral_valve.chordae_slack"), "{bad}: {err}");
+    }
+    // The funnel's chordae take their slack from `coaptation_depth`; linear chordae would push.
+    let mut funnel = LeftHeartParams::default();
+    funnel.mitral_valve.chordae_slack = 0.1;
+    let err = left_heart(&funnel).unwrap_err().to_string();
+    assert!(err.contains("mitral_valve.chordae_slack"), "{err}");
+    let mut linear = closed();
+    linear.mitral_valve.chordae_slack = 0.1;
+    linear.mitral_valve.fiber_law = ib_structure::SpringLaw::Linear;
+    let err = left_heart(&linear).unwrap_err().to_string();
+    assert!(err.contains("mitral_valve.chordae_slack"), "{err}");
+    for good in [0.0, 0.25, 0.5] {
+        let mut p = closed();
+        p.mitral_valve.chordae_slack = good;
+        assert!(left_heart(&p).is_ok(), "{good}");
+    }
 }

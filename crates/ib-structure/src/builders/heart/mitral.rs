@@ -291,8 +291,8 @@ pub(crate) fn mitral_valve(
                 (norm(&sub(&closed, &pb.points[tip])) - d(tip)).max(0.0)
             } else {
                 // A spring that pushes must start at rest; a valve built closed is held
-                // where it is built.
-                0.0
+                // where it is built, or `chordae_slack` of each chorda's length further.
+                mv.chordae_slack * d(tip)
             };
             pb.chordae.push((f, tip, k, slack));
         }

@@ -172,9 +172,17 @@ pub struct MitralValveParams {
     /// slits, as for the funnel), and `commissure_gap` also insets each free edge's ends along
     /// the arc by half the gap. The arc being longer than the chord is what lets the valve
     /// open: the anterior free edge swings across to bow the other way without stretching.
-    /// The chordae (also the `belly_chordae`) are at rest as built: they hold the free edges
-    /// where they are built, against prolapse.
+    /// The chordae (also the `belly_chordae`) are at rest as built, or `chordae_slack`
+    /// longer: they hold the free edges where they are built, against prolapse.
     pub coaptation_arc: f64,
+    /// For a valve built closed (`coaptation_arc > 0`): each chorda's rest length is `1 +
+    /// chordae_slack` times its built length, in `[0, 0.5]`; 0 (the default): at rest as
+    /// built. Slack chordae let the leaflets swing down into the ventricle in diastole (chordae
+    /// at rest as built pin the posterior leaflet between its ring and the papillary tips) and
+    /// hold them, once taut, against prolapse in systole. Needs the `Cable` law (a linear
+    /// spring shorter than its rest length would push); unused for the funnel, whose chordae's
+    /// slack `coaptation_depth` sets.
+    pub chordae_slack: f64,
     /// Width of the commissural slits at the free edge, in units of `spacing`, in `[0, 4]`.
     pub commissure_gap: f64,
     /// Depth of the papillary tips below the base plane, cm, > the longer leaflet.
@@ -418,6 +426,7 @@ impl Default for LeftHeartParams {
                 free_edge_fraction: 0.75,
                 skirt: 0.0,
                 coaptation_arc: 0.0,
+                chordae_slack: 0.0,
                 commissure_gap: 1.0,
                 papillary_depth: 3.3,
                 papillary_offset: 0.9,

@@ -2,7 +2,7 @@
 //! the parts together is checked when the geometry is laid out.
 
 use super::params::{HeartError, LeftHeartParams, MIN_HELIX, MuscleParams, layer_helix};
-use crate::TimeFunction;
+use crate::{SpringLaw, TimeFunction};
 
 /// `Err(InvalidParameter)` unless `ok`.
 pub(crate) fn require(ok: bool, field: &str, value: f64, allowed: &str) -> Result<(), HeartError> {
@@ -204,6 +204,13 @@ impl LeftHeartParams {
                 ),
             )?;
         }
+        within("mitral_valve.chordae_slack", m.chordae_slack, 0.0, 0.5)?;
+        require(
+            m.chordae_slack == 0.0 || (m.coaptation_arc > 0.0 && m.fiber_law == SpringLaw::Cable),
+            "mitral_valve.chordae_slack",
+            m.chordae_slack,
+            "0 unless the valve is built closed (coaptation_arc > 0) with fiber_law Cable",
+        )?;
         within("mitral_valve.commissure_gap", m.commissure_gap, 0.0, 4.0)?;
         let longer = m.anterior_length.max(m.posterior_length);
         require(
