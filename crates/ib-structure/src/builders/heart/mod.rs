@@ -61,8 +61,8 @@
 //!   can swing across and open the valve without stretching), the anterior half a spacing
 //!   inside it and the posterior half a spacing outside; with a `skirt` the two leaflets end
 //!   in lips face to face. The chordae then hold the free edges where they are built, or,
-//!   with `chordae_slack`, that fraction of their length further (slack while the leaflets
-//!   swing down into the ventricle, taut against prolapse).
+//!   with `chordae_slack`, that fraction of their length further (slack until stretched by
+//!   it, then taut against prolapse).
 //! - **Aortic valve.** Three cusps in the aortic ring, closed: each free edge runs straight
 //!   from a commissure to the cusp's apex near the centre and on to the next commissure (the
 //!   apexes `coaptation_gap` spacings apart); the bellies sag towards the ventricle by

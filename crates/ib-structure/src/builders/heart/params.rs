@@ -177,11 +177,11 @@ pub struct MitralValveParams {
     pub coaptation_arc: f64,
     /// For a valve built closed (`coaptation_arc > 0`): each chorda's rest length is `1 +
     /// chordae_slack` times its built length, in `[0, 0.5]`; 0 (the default): at rest as
-    /// built. Slack chordae let the leaflets swing down into the ventricle in diastole (chordae
-    /// at rest as built pin the posterior leaflet between its ring and the papillary tips) and
-    /// hold them, once taut, against prolapse in systole. Needs the `Cable` law (a linear
-    /// spring shorter than its rest length would push); unused for the funnel, whose chordae's
-    /// slack `coaptation_depth` sets.
+    /// built. Slack chordae leave the leaflets free until stretched by the slack, then hold
+    /// them against prolapse. (Probed on the shipped heart, slack 0.2 did not let the
+    /// posterior leaflet swing open in diastole: docs/heart_probes.md, session 26.) Needs the
+    /// `Cable` law (a linear spring shorter than its rest length would push); unused for the
+    /// funnel, whose chordae's slack `coaptation_depth` sets.
     pub chordae_slack: f64,
     /// Width of the commissural slits at the free edge, in units of `spacing`, in `[0, 4]`.
     pub commissure_gap: f64,
