@@ -244,6 +244,8 @@ fn slack_chordae_hold_only_once_stretched_past_their_slack() {
         .iter()
         .map(|c| dist(x[c[0]], x[c[1]]))
         .fold(f64::INFINITY, f64::min);
+    // The near case leaves every chorda slack only if its slack exceeds the tips' 0.05 cm.
+    assert!(0.1 * l_min > 0.05, "shortest chorda {l_min} cm");
     let dz = 1.0;
     let bound = (1.0 - 0.1 * l_min / dz).powi(2);
     let far = chordae_energy(&slack, dz);
