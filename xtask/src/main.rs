@@ -6,6 +6,7 @@
 //! cargo xtask validate --list
 //! cargo xtask bench [--quick]
 //! cargo xtask stability [--quick]
+//! cargo xtask heart-report DIR
 //! ```
 #![forbid(unsafe_code)]
 
@@ -53,6 +54,13 @@ enum Command {
         #[arg(long)]
         quick: bool,
     },
+    /// The heart validation's measures (beats, ejection fraction, regurgitant fractions,
+    /// bookkeeping, P-V loop) of an `ib run` of a heart case, from DIR/case.ron and
+    /// DIR/diagnostics.csv; writes the P-V loop and the volume, flow and pressure plots into DIR.
+    HeartReport {
+        /// The run's output directory.
+        dir: std::path::PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
@@ -65,5 +73,6 @@ fn main() -> ExitCode {
         } => validate::main(&names, all, quick, list),
         Command::Bench { quick } => bench::main(quick),
         Command::Stability { quick } => validate::main(&["stability".into()], false, quick, false),
+        Command::HeartReport { dir } => validate::heart_report(&dir),
     }
 }

@@ -210,3 +210,20 @@ fn known() -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// Entry point of `cargo xtask heart-report DIR`: prints the heart validation's measures of
+/// the run in `dir` (see [`heart::report`]). The exit code says whether the report could be
+/// made, not whether the measures pass (the table's `FAIL` rows say that).
+pub fn heart_report(dir: &std::path::Path) -> ExitCode {
+    println!("== heart report of {}", dir.display());
+    match heart::report::main(dir) {
+        Ok(metrics) => {
+            metric::print_table(&metrics);
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("heart-report: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

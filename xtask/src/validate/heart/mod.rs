@@ -35,10 +35,13 @@
 mod metrics;
 mod pictures;
 mod record;
+pub mod report;
 
 use super::Metric;
 use super::metric::Check;
 use super::util::load_case;
+use anyhow::Context;
+use ib::run::case::Case;
 use ib::structure::TimeFunction;
 use metrics::{
     MMHG, beat_range, bookkeeping_gap, complete_beats, edv_esv, loop_closure, regurgitant_fraction,
@@ -60,11 +63,7 @@ const FULL_CASE: &str = "heart_left_sinus";
 /// Runs the validation.
 pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
     let base = load_case(if quick { QUICK_CASE } else { FULL_CASE })?;
-    let spec = base.heart.as_ref().expect("the heart case has a heart");
-    let period = match spec.params.ventricle_activation {
-        TimeFunction::Activation { period, .. } => period,
-        _ => anyhow::bail!("the shipped heart's ventricle activation is periodic"),
-    };
+    let period = period_of(&base)?;
     let v = if quick {
         Variant {
             label: "quick".into(),
@@ -149,9 +148,21 @@ pub fn run(quick: bool, out: &Path) -> anyhow::Result<Vec<Metric>> {
     out_metrics.extend(if quick {
         quick_metrics(&rec)
     } else {
-        full_metrics(&rec, period)?
+        beat_metrics(&rec, period, 3)?
     });
     Ok(out_metrics)
+}
+
+/// The beat period of a heart case: that of its ventricle's activation.
+fn period_of(case: &Case) -> anyhow::Result<f64> {
+    let spec = case
+        .heart
+        .as_ref()
+        .context("the case has no `heart` section")?;
+    match spec.params.ventricle_activation {
+        TimeFunction::Activation { period, .. } => Ok(period),
+        _ => anyhow::bail!("the heart's ventricle activation is not periodic: no beats to measure"),
+    }
 }
 
 /// The value of `x` at the last sample at or before `t`.
@@ -194,12 +205,11 @@ fn quick_metrics(rec: &Record) -> Vec<Metric> {
     ]
 }
 
-fn full_metrics(rec: &Record, period: f64) -> anyhow::Result<Vec<Metric>> {
+/// Prints every complete beat of `rec` and returns the full form's measures of its last beat
+/// (regurgitation: the worst beat after the first); `min_beats` complete beats (at least two)
+/// are required.
+fn beat_metrics(rec: &Record, period: f64, min_beats: usize) -> anyhow::Result<Vec<Metric>> {
     let beats = complete_beats(rec, period);
-    anyhow::ensure!(beats >= 3, "the full run covers {beats} beats, not 3");
-    let last = beats - 1;
-    let (edv, esv) = edv_esv(rec, period, last);
-    let sv = edv - esv;
     for k in 0..beats {
         let (a, b) = edv_esv(rec, period, k);
         let r = beat_range(rec, period, k);
@@ -221,6 +231,14 @@ fn full_metrics(rec: &Record, period: f64) -> anyhow::Result<Vec<Metric>> {
             pa.iter().copied().fold(f64::NEG_INFINITY, f64::max) / MMHG,
         );
     }
+    anyhow::ensure!(
+        beats >= min_beats.max(2),
+        "the run covers {beats} complete beats of {period:.4} s, not {}",
+        min_beats.max(2)
+    );
+    let last = beats - 1;
+    let (edv, esv) = edv_esv(rec, period, last);
+    let sv = edv - esv;
     let worst = |beats_of: &[[f64; 2]]| {
         beats_of[1..beats]
             .iter()
