@@ -179,7 +179,12 @@ impl Watch {
 
     /// Records the state after a step; an instability if it is one.
     pub fn observe<const D: usize>(&mut self, sim: &Simulation<D>) -> Option<Instability> {
-        let cfl = sim.fluid().u.max_abs() * sim.dt() / sim.grid().h();
+        // The solver's own largest velocity of the step (the same maximum, so the same
+        // number), instead of another pass over the velocity.
+        let cfl = match sim.last_step_info() {
+            Some(info) => info.cfl,
+            None => sim.fluid().u.max_abs() * sim.dt() / sim.grid().h(),
+        };
         let energy = if sim.bodies().is_empty() {
             0.0
         } else {

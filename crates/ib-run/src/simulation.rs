@@ -539,7 +539,17 @@ impl<const D: usize> Simulation<D> {
                 density: self.work.density.as_ref(),
                 inflow: self.boundary_velocity.as_ref(),
             };
-            self.solver.step(&mut self.fluid, &forcing, dt)?
+            // A velocity the solver found non-finite is the run's blow-up, not a refusal of
+            // its input: reported as such, so that the driver diagnoses it (`crate::blowup`).
+            self.solver
+                .step(&mut self.fluid, &forcing, dt)
+                .map_err(|e| match e {
+                    FluidError::NonFinite { what: "velocity" } => StepError::NonFiniteVelocity {
+                        step: self.step + 1,
+                        t: (self.step + 1) as f64 * dt,
+                    },
+                    e => StepError::Fluid(e),
+                })?
         };
         self.counts.fluid += 1;
         self.pressure_requests += u64::from(self.pressure_on);
@@ -603,12 +613,7 @@ impl<const D: usize> Simulation<D> {
                 step: self.step,
             });
         }
-        if !self.fluid.u.max_abs().is_finite() {
-            return Err(StepError::NonFiniteVelocity {
-                step: self.step,
-                t: self.t,
-            });
-        }
+        // The velocity needs no pass here: both solvers check it while they write it.
         Ok(())
     }
 }

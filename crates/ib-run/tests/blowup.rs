@@ -123,6 +123,39 @@ fn a_far_too_large_dt_stops_on_the_cfl() {
     assert!(dir.path().join(CHECKPOINT_FILE).exists());
 }
 
+#[test]
+fn a_velocity_the_solver_finds_non_finite_stops_with_a_diagnosis() {
+    // Springs of 1e308 (times 1 / ds) overflow the force in the first step: the fluid solver
+    // finds the velocity non-finite, and the run stops as an instability (not as a refused
+    // input), with the checkpoint of the start.
+    let c = membrane(&[
+        ("cells: [128, 128]", "cells: [32, 32]"),
+        ("stiffness: 387.06482159948945", "stiffness: 1.0e308"),
+        (
+            "output: (interval: 220)",
+            "output: (interval: 5, vtk: false)",
+        ),
+    ]);
+    let dir = tempfile::tempdir().unwrap();
+    let err = run_case(&c, &RunOptions::new(dir.path().to_path_buf()), &mut Silent).unwrap_err();
+    let RunError::Unstable {
+        instability: i,
+        last_output,
+        ..
+    } = &err
+    else {
+        panic!("expected an instability, got {err}");
+    };
+    assert_eq!(
+        (i.trigger, i.step, *last_output),
+        (Trigger::NonFinite, 1, 0),
+        "{err}"
+    );
+    assert_eq!(i.cause, Cause::StiffSprings, "{err}");
+    assert!(err.to_string().contains("velocity is not finite"), "{err}");
+    assert!(dir.path().join(CHECKPOINT_FILE).exists());
+}
+
 /// Runs `c` in a temporary directory; the diagnostics' header and rows and the wall time.
 fn run_ok(c: &Case) -> (Vec<String>, Vec<Vec<f64>>, f64, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
