@@ -33,19 +33,18 @@ pub fn main(dir: &Path) -> anyhow::Result<Vec<Metric>> {
         .with_context(|| format!("in {}", csv_path.display()))?;
     let m = landmarks(&case)?;
     let mitral_area = std::f64::consts::PI * m.mitral_ring.radius.powi(2);
-    let q = column(&header, &rows, "q_mitral")?;
-    rec.max_mitral_velocity = q.iter().fold(0.0, |a: f64, v| a.max(v.abs())) / mitral_area;
+    rec.max_mitral_velocity =
+        rec.q_mitral.iter().fold(0.0, |a: f64, v| a.max(v.abs())) / mitral_area;
     rec.max_velocity = column(&header, &rows, "max_velocity")?
         .iter()
         .fold(0.0, |a: f64, &v| a.max(v));
     let end = rec.t.last().copied().unwrap_or(0.0);
+    let full = complete_beats(&rec, period);
     println!(
-        "   {}: {} rows to t = {end:.4} s, {} complete beats of {period:.4} s",
+        "   {}: {} rows to t = {end:.4} s, {full} complete beats of {period:.4} s",
         case.name,
         rec.t.len(),
-        complete_beats(&rec, period)
     );
-    let full = complete_beats(&rec, period);
     if let (Some(m), Some(a)) = (rec.mitral_beats.get(full), rec.aortic_beats.get(full)) {
         println!(
             "   beat {} so far ({:.4} s of it): mitral forward {:.1} / backward {:.1} mL, aortic forward {:.1} / backward {:.1} mL",
