@@ -11,7 +11,8 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 /// closed, and `NAME_extent_x`, `NAME_extent_y` (and `_z`); then the loads
 /// ([`crate::loads`]): `p_NAME` per gauge (pressure relative to the reference, the last one
 /// computed: `p^{n+1/2}` after step `n`), `q_NAME` per meter (flux of `u^n`), `vq_NAME` per
-/// meter (the volume through it since t = 0, trapezoidal over every step), `v_NAME` per
+/// meter (the volume through it since t = 0, trapezoidal over every step), `goa_NAME` per
+/// ring meter in 3D (its geometric orifice, [`crate::loads::Meter::orifice_area`]), `v_NAME` per
 /// cavity ([`crate::cavity`]), `vs_NAME` per cavity (the volume the uniform external sink
 /// added inside it since t = 0, [`Simulation::cavity_sink_volume`]), `s_NAME` per source
 /// (the strength of the last step) and `pc_NAME` per Windkessel (`P_c`).
@@ -44,6 +45,12 @@ pub fn columns<const D: usize>(sim: &Simulation<D>) -> Vec<String> {
     c.extend(sim.gauges().iter().map(|g| format!("p_{}", g.name)));
     c.extend(sim.meters().iter().map(|m| format!("q_{}", m.name)));
     c.extend(sim.meters().iter().map(|m| format!("vq_{}", m.name)));
+    c.extend(
+        sim.meters()
+            .iter()
+            .filter(|m| m.has_orifice())
+            .map(|m| format!("goa_{}", m.name)),
+    );
     c.extend(sim.cavities().iter().map(|v| format!("v_{}", v.name)));
     c.extend(sim.cavities().iter().map(|v| format!("vs_{}", v.name)));
     for s in sim.sources() {
@@ -82,6 +89,11 @@ pub fn row<const D: usize>(sim: &Simulation<D>) -> Vec<f64> {
     r.extend(sim.gauge_pressures());
     r.extend((0..sim.meters().len()).map(|k| sim.meter_flux(k)));
     r.extend((0..sim.meters().len()).map(|k| sim.meter_volume(k)));
+    r.extend(
+        sim.meters()
+            .iter()
+            .filter_map(|m| m.orifice_area(grid.h(), sim.bodies())),
+    );
     r.extend((0..sim.cavities().len()).map(|k| sim.cavity_volume(k)));
     r.extend((0..sim.cavities().len()).map(|k| sim.cavity_sink_volume(k)));
     for s in sim.sources() {

@@ -63,6 +63,8 @@ fn a_heart_expands_into_parts_loads_meters_and_cavities() {
         "q_aortic",
         "vq_mitral",
         "vq_aortic",
+        "goa_mitral",
+        "goa_aortic",
         "v_lv",
         "v_la",
         "s_aorta",
@@ -72,6 +74,16 @@ fn a_heart_expands_into_parts_loads_meters_and_cavities() {
     ] {
         assert!(cols.iter().any(|x| x == c), "no column {c}: {cols:?}");
     }
+    // The valves' geometric orifices as built (h = 0.5: each point covers 0.25 around it).
+    // The default mitral funnel's free edge is a circle of 0.75 ring radii (0.975 cm): open
+    // within it, pi (0.975 - 0.25)^2 = 1.65 cm^2. The default aortic cusps are built closed.
+    let goa = |name: &str| {
+        let m = sim.meters().iter().find(|m| m.name == name).unwrap();
+        m.orifice_area(0.5, sim.bodies()).unwrap()
+    };
+    let (mitral, aortic) = (goa("mitral"), goa("aortic"));
+    assert!((mitral - 1.65).abs() < 0.08, "mitral orifice {mitral} cm^2");
+    assert_eq!(aortic, 0.0, "aortic orifice");
     // Two steps. The Windkessel starts at 1e5 dyn/cm^2 above the blood at rest, so the aorta's
     // "sink" first pushes blood in (Q = (P_c - p) / R_p > 0).
     sim.step().unwrap();

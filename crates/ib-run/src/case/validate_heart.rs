@@ -120,6 +120,7 @@ pub fn reserved(case: &Case) -> (HashSet<String>, HashSet<String>) {
     for m in METERS {
         columns.insert(format!("q_{m}"));
         columns.insert(format!("vq_{m}"));
+        columns.insert(format!("goa_{m}"));
     }
     for v in CAVITIES {
         columns.insert(format!("v_{v}"));

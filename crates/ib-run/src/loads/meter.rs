@@ -125,6 +125,33 @@ impl<const D: usize> Meter<D> {
         }
     }
 
+    /// True if the meter has a geometric orifice ([`Meter::orifice_area`]): a ring in 3D.
+    pub fn has_orifice(&self) -> bool {
+        D == 3 && matches!(self.surface, MeterSurface::Ring { .. })
+    }
+
+    /// The geometric orifice of a ring in 3D (see [`super::orifice_area`]): the area of the
+    /// loop's disc that no other point of its structure covers within `h / 2`, rasterized in
+    /// cells of `h / 8`. `None` for a disc or in 2D.
+    ///
+    /// # Panics
+    /// If a ring names a body or a point that does not exist, or `h` is not positive.
+    #[track_caller]
+    pub fn orifice_area(&self, h: f64, bodies: &[Body<D>]) -> Option<f64> {
+        let MeterSurface::Ring { structure, points } = &self.surface else {
+            return None;
+        };
+        if !self.has_orifice() {
+            return None;
+        }
+        let x: Vec<[f64; 3]> = bodies[*structure]
+            .x
+            .iter()
+            .map(|p| [p[0], p[1], p[2]])
+            .collect();
+        Some(super::orifice_area(&x, points, 0.5 * h, 0.125 * h))
+    }
+
     /// The flux `int u.n dA` of the face velocity `u` through the surface, with quadrature
     /// points `grid.h() / 2` apart. No allocation: the points are interpolated in batches.
     ///
@@ -355,7 +382,7 @@ fn fan_points<const D: usize>(
 }
 
 /// The cross product of two 3-vectors (only called with `D = 3`).
-fn cross<const D: usize>(a: [f64; D], b: [f64; D]) -> [f64; D] {
+pub(super) fn cross<const D: usize>(a: [f64; D], b: [f64; D]) -> [f64; D] {
     std::array::from_fn(|d| {
         let (i, j) = ((d + 1) % 3, (d + 2) % 3);
         a[i] * b[j] - a[j] * b[i]

@@ -5,7 +5,8 @@
 //! let those strengths follow the pressure, as a reservoir behind a resistance ([`Reservoir`])
 //! or a three-element Windkessel ([`Windkessel`]); gauges ([`Gauge`]) read the pressure at
 //! fixed points and meters ([`Meter`]) the volume flux through a disc or a loop of structure
-//! points (a valve ring).
+//! points (a valve ring), whose uncovered area is the valve's geometric orifice
+//! ([`orifice_area`]).
 //!
 //! # The reference pressure
 //!
@@ -110,11 +111,13 @@
 mod gauge;
 mod law;
 mod meter;
+mod orifice;
 mod response;
 mod source;
 
 pub use gauge::{Gauge, pressure_at, reference_pressure};
 pub use law::{PredictedPressure, Reservoir, SourceLaw, Windkessel};
 pub use meter::{Meter, MeterSurface};
+pub use orifice::orifice_area;
 pub use response::{SelfResponse, measure_self_response};
 pub use source::{Coupling, PointSource, ball_points};

@@ -205,6 +205,21 @@ fn quick_metrics(rec: &Record) -> Vec<Metric> {
     ]
 }
 
+/// The valves' geometric orifices over the samples `r` (smallest..largest, cm^2), or nothing
+/// if the record has none.
+fn orifice_range(rec: &Record, r: std::ops::Range<usize>) -> String {
+    let range = |v: &[f64]| {
+        let v = v.get(r.clone()).unwrap_or(&[]);
+        let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then(|| format!("{lo:.2}..{hi:.2}"))
+    };
+    match (range(&rec.goa_mitral), range(&rec.goa_aortic)) {
+        (Some(m), Some(a)) => format!("; geometric orifice mitral {m}, aortic {a} cm^2"),
+        _ => String::new(),
+    }
+}
+
 /// Prints every complete beat of `rec` and returns the full form's measures of its last beat
 /// (regurgitation: the worst beat after the first); `min_beats` complete beats (at least two)
 /// are required.
@@ -217,9 +232,9 @@ fn beat_metrics(rec: &Record, period: f64, min_beats: usize) -> anyhow::Result<V
             .iter()
             .copied()
             .fold(f64::NEG_INFINITY, f64::max);
-        let pa = &rec.p_aorta[r];
+        let pa = &rec.p_aorta[r.clone()];
         println!(
-            "   beat {}: EDV {a:.1} mL, ESV {b:.1} mL, EF {:.3}; mitral forward {:.1} / backward {:.1} mL, aortic forward {:.1} / backward {:.1} mL; peak LV {:.0} mmHg, aorta {:.0}..{:.0} mmHg",
+            "   beat {}: EDV {a:.1} mL, ESV {b:.1} mL, EF {:.3}; mitral forward {:.1} / backward {:.1} mL, aortic forward {:.1} / backward {:.1} mL; peak LV {:.0} mmHg, aorta {:.0}..{:.0} mmHg{}",
             k + 1,
             (a - b) / a,
             rec.mitral_beats[k][0],
@@ -229,6 +244,7 @@ fn beat_metrics(rec: &Record, period: f64, min_beats: usize) -> anyhow::Result<V
             pmax / MMHG,
             pa.iter().copied().fold(f64::INFINITY, f64::min) / MMHG,
             pa.iter().copied().fold(f64::NEG_INFINITY, f64::max) / MMHG,
+            orifice_range(rec, r),
         );
     }
     anyhow::ensure!(

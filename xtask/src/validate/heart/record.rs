@@ -75,6 +75,11 @@ pub struct Record {
     pub vq_aortic: Vec<f64>,
     /// Volume the uniform external sink added inside the ventricle since t = 0, mL.
     pub vs_lv: Vec<f64>,
+    /// Geometric orifices of the valves ([`ib::run::loads::Meter::orifice_area`]), cm^2;
+    /// empty if not recorded (a report of a run written before the columns existed).
+    pub goa_mitral: Vec<f64>,
+    /// Geometric orifice of the aortic valve.
+    pub goa_aortic: Vec<f64>,
     /// Per beat: forward and backward volumes through the mitral valve, mL.
     pub mitral_beats: Vec<[f64; 2]>,
     /// Per beat: forward and backward volumes through the aortic valve, mL.
@@ -195,6 +200,13 @@ pub fn run(base: &Case, v: &Variant, period: f64, out: &Path) -> anyhow::Result<
         rec.vq_mitral.push(sim.meter_volume(mi));
         rec.vq_aortic.push(sim.meter_volume(ai));
         rec.vs_lv.push(sim.cavity_sink_volume(0));
+        let goa = |k: usize| {
+            sim.meters()[k]
+                .orifice_area(sim.grid().h(), sim.bodies())
+                .unwrap_or(f64::NAN)
+        };
+        rec.goa_mitral.push(goa(mi));
+        rec.goa_aortic.push(goa(ai));
     };
     sample(&sim, &mut rec);
     run_built_with(sim, &opts, &mut Silent, |sim| {

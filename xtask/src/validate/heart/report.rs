@@ -118,6 +118,8 @@ pub fn record_from_rows(
         vq_mitral: col("vq_mitral")?,
         vq_aortic: col("vq_aortic")?,
         vs_lv: col("vs_lv")?,
+        goa_mitral: col("goa_mitral").unwrap_or_default(),
+        goa_aortic: col("goa_aortic").unwrap_or_default(),
         q_mitral,
         q_aortic,
         t,
