@@ -80,7 +80,7 @@ fn the_documented_example_parses_builds_and_names_its_columns() {
     let tail: Vec<&str> = cols
         .iter()
         .rev()
-        .take(9)
+        .take(10)
         .rev()
         .map(|s| s.as_str())
         .collect();
@@ -92,6 +92,7 @@ fn the_documented_example_parses_builds_and_names_its_columns() {
             "q_valve",
             "vq_mitral",
             "vq_valve",
+            "goa_valve",
             "s_jet",
             "s_vein",
             "s_aorta",
