@@ -225,7 +225,7 @@ fn surface_weights<const D: usize>(
         }
         return;
     }
-    let c: [f64; D] = std::array::from_fn(|d| idx.iter().map(|&i| x[i][d]).sum::<f64>() / k as f64);
+    let c = loop_centroid(x, idx);
     let area = |i: usize| -> [f64; D] {
         let (p, q) = (x[idx[i]], x[idx[(i + 1) % k]]);
         let a: [f64; D] = std::array::from_fn(|d| p[d] - c[d]);
@@ -354,8 +354,7 @@ fn fan_points<const D: usize>(
     spacing: f64,
     f: &mut impl FnMut([f64; D], [f64; D]),
 ) {
-    let k = idx.len() as f64;
-    let c: [f64; D] = std::array::from_fn(|d| idx.iter().map(|&i| x[i][d]).sum::<f64>() / k);
+    let c = loop_centroid(x, idx);
     for (i, &p) in idx.iter().enumerate() {
         let q = idx[(i + 1) % idx.len()];
         let a: [f64; D] = std::array::from_fn(|d| x[p][d] - c[d]);
@@ -379,6 +378,12 @@ fn fan_points<const D: usize>(
             }
         }
     }
+}
+
+/// The centroid of the loop points `idx` of `x`: the fan's apex.
+pub(super) fn loop_centroid<const D: usize>(x: &[[f64; D]], idx: &[usize]) -> [f64; D] {
+    let k = idx.len() as f64;
+    std::array::from_fn(|d| idx.iter().map(|&i| x[i][d]).sum::<f64>() / k)
 }
 
 /// The cross product of two 3-vectors (only called with `D = 3`).

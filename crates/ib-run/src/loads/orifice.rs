@@ -19,7 +19,7 @@
 //! still smears holes up to about `2 h` across (its support), so a positive area with no flow
 //! through it is a hole the kernel plugs, which refining the grid would open.
 
-use super::meter::cross;
+use super::meter::{cross, loop_centroid};
 use std::collections::HashSet;
 
 /// The uncovered area of the disc spanned by the loop `ring` of points of `x` (see the module
@@ -114,10 +114,7 @@ impl Frame {
         if ring.len() < 3 {
             return None;
         }
-        let n_pts = ring.len() as f64;
-        let c = (0..3).map(|d| ring.iter().map(|&i| x[i][d]).sum::<f64>() / n_pts);
-        let c: Vec<f64> = c.collect();
-        let c = [c[0], c[1], c[2]];
+        let c = loop_centroid(x, ring);
         let rel = |i: usize| [x[i][0] - c[0], x[i][1] - c[1], x[i][2] - c[2]];
         let mut area = [0.0; 3];
         for (m, &i) in ring.iter().enumerate() {
